@@ -1,0 +1,166 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# Part 2 of the coupling-accuracy study (sourced by Allrun): the percolation
+# statistics of cases/counterCurrent (the full column, D/d = 14, 500 fines,
+# frozen bed) with the gas at one superficial velocity U0, against
+#   - the coupling interval N (DEM steps per gas step) at the same DEM step:
+#     deltaT = N x 1 ms / 130, so the DEM step stays the one the case derives
+#     (1 ms / 130 = 7.69e-6 s, 0.1995 x the fines' Rayleigh time) and only
+#     how often the gas and the gas forces are updated changes; N divides
+#     650, so the sampling interval (5 ms) and the write interval (0.25 s)
+#     stay whole numbers of gas steps. The default of the case is N = 130
+#     (deltaT 1 ms, couplingInterval 0: derived);
+#   - the gas cell size, at N = 130: the O-grid of the case with other cell
+#     counts (constant/geometry: _nI across the inner square, _nR from it to
+#     the wall, _nZ along the axis). Its size is quoted as the edge of the
+#     cube of the mean cell volume, (V/cells)^(1/3), in D = 10 mm.
+# Each point: the replicates 1..R with the seeds of cases/counterCurrent's
+# Allrun (packing k, fines 1000 + k), so that every point has the same three
+# packings and releases (the settling does not depend on the gas).
+#------------------------------------------------------------------------------
+
+columnCase="$top/cases/counterCurrent"
+columnU0="${COUPLINGACCURACY_U0:-1.5}"
+columnReplicates="${COUPLINGACCURACY_REPLICATES:-3}"
+columnIntervals="${COUPLINGACCURACY_INTERVALS:-26 65 130 325 650}"
+# meshes: nI-nR-nZ (4-3-16 is the case's)
+columnMeshes="${COUPLINGACCURACY_MESHES:-7-4-24 4-3-16 3-2-12 2-2-8}"
+columnDefaultMesh=4-3-16
+columnDefaultInterval=130
+
+columnDir()
+{
+    echo "runs/column/U$columnU0/ci$1_mesh$2/rep$3"
+}
+
+# cellSize mesh: (V/cells)^(1/3) / D of the O-grid (R 0.075, height 0.24)
+cellSize()
+{
+    echo "$1" | awk -F- '{
+        n = ($1 * $1 + 4 * $1 * $2) * $3
+        printf "%.2f\n", (atan2(0, -1) * 0.075^2 * 0.24 / n)^(1 / 3) / 0.01 }'
+}
+
+# setUpColumn dir k couplingInterval mesh
+setUpColumn()
+{
+    local dir="$1" k="$2" ci="$3" mesh="$4" nI nR nZ dt wi
+    IFS=- read -r nI nR nZ <<< "$mesh"
+    rm -rf "$dir"
+    mkdir -p "$dir"
+    cp -r "$columnCase"/0 "$columnCase"/constant "$columnCase"/system "$dir/" || return 1
+    rm -rf "$dir/constant/polyMesh" "$dir/0/dem" "$dir/constant/constantForce"
+    foamDictionary -entry _packingSeed -set "$k" "$dir/constant/seeds" > /dev/null &&
+    foamDictionary -entry _finesSeed -set "$((1000 + k))" "$dir/constant/seeds" > /dev/null ||
+        { echo "cannot set the seeds of $dir (foamDictionary)" >&2; return 1; }
+    dt=$(awk -v n="$ci" 'BEGIN { printf "%.10g", n * 1e-3 / 130 }')
+    wi=$((32500 / ci))
+    [ $((650 % ci)) -eq 0 ] || { echo "couplingInterval $ci does not divide 650" >&2; return 1; }
+    sed -i "s/^_U0  *[^;]*;/_U0             $columnU0;/" "$dir/0/U"
+    grep -q "^_U0  *$columnU0;" "$dir/0/U" || { echo "cannot set _U0 in $dir/0/U" >&2; return 1; }
+    sed -i "s/^\( *couplingInterval  *\)[0-9]*;/\1$ci;/" "$dir/constant/demProperties"
+    grep -q "^ *couplingInterval  *$ci;" "$dir/constant/demProperties" ||
+        { echo "cannot set couplingInterval in $dir" >&2; return 1; }
+    sed -i -e "s/^deltaT  .*/deltaT          $dt;/" -e "s/^writeInterval  .*/writeInterval   $wi;/" \
+        "$dir/system/controlDict"
+    grep -q "^deltaT  *$dt;" "$dir/system/controlDict" && grep -q "^writeInterval  *$wi;" "$dir/system/controlDict" ||
+        { echo "cannot set deltaT, writeInterval in $dir" >&2; return 1; }
+    sed -i -e "s/^_nI  .*/_nI             $nI;/" -e "s/^_nR  .*/_nR             $nR;/" \
+        -e "s/^_nZ  .*/_nZ             $nZ;/" "$dir/constant/geometry"
+    grep -q "^_nI  *$nI;" "$dir/constant/geometry" && grep -q "^_nR  *$nR;" "$dir/constant/geometry" &&
+        grep -q "^_nZ  *$nZ;" "$dir/constant/geometry" ||
+        { echo "cannot set the mesh in $dir/constant/geometry" >&2; return 1; }
+}
+
+# the points of the study: "couplingInterval mesh", the default one once
+columnPoints()
+{
+    local ci mesh
+    for ci in $columnIntervals; do echo "$ci $columnDefaultMesh"; done
+    for mesh in $columnMeshes; do
+        [ "$mesh" = "$columnDefaultMesh" ] && [[ " $columnIntervals " == *" $columnDefaultInterval "* ]] && continue
+        echo "$columnDefaultInterval $mesh"
+    done
+}
+
+runColumn()
+{
+    local todo=() ci mesh k dir
+    # the cheap points first, replicate by replicate
+    for k in $(seq 1 "$columnReplicates"); do
+        while read -r ci mesh; do
+            dir=$(columnDir "$ci" "$mesh" "$k")
+            ended "$dir" && { echo "$dir: already run"; continue; }
+            setUpColumn "$dir" "$k" "$ci" "$mesh" || return 1
+            todo+=("$dir")
+        done < <(columnPoints)
+    done
+    [ "${#todo[@]}" -eq 0 ] || runAll "${todo[@]}"
+}
+
+# meanFe dir: the mean of fines:fe over the gas steps with fines in the mesh
+meanFe()
+{
+    awk -F '\t' '
+        /^# time/ { for (i = 1; i <= NF; i++) if ($i == "fines:fe") c = i; next }
+        /^#/ { next }
+        c && $(c - 3) > 0 { s += $c; n++ }
+        END { if (n) printf "%.6g\n", s / n; else print "nan" }' \
+        "$1"/postProcessing/groupForces/0/groupForces.dat
+}
+
+# cpuTime dir: the solver's last ExecutionTime (CPU s), the cost free of the machine's load
+cpuTime()
+{
+    awk '/^ExecutionTime/ { t = $3 } END { print t }' "$1/log.percolationFoam"
+}
+
+# meanSd values...: "mean sd" (sample sd)
+meanSd()
+{
+    echo "$@" | awk '{ s = 0; for (i = 1; i <= NF; i++) s += $i; m = s / NF; ss = 0
+                       for (i = 1; i <= NF; i++) ss += ($i - m)^2
+                       printf "%.4g %.2g\n", m, (NF > 1) ? sqrt(ss / (NF - 1)) : 0 }'
+}
+
+# statsColumn: percolationStats of each point, postProcessing/column/table.dat
+statsColumn()
+{
+    local out="postProcessing/column/U$columnU0" ci mesh k dir name dirs fes walls row
+    mkdir -p "$out"
+    command -v percolationStats > /dev/null ||
+        { echo "percolationStats missing (build/utilities: run ./Allwmake)" >&2; return 1; }
+    {
+        echo "# Counter-current percolation at U0 = $columnU0 m/s (cases/couplingAccuracy, column.sh):"
+        echo "# mean and sample sd over the replicates (percolationStats, group fines)"
+        echo "# 1:couplingInterval 2:mesh 3:cellSize[D] 4:cells 5:deltaT[s] 6:nRuns 7:vp[m/s] 8:vp_sd 9:Dperp[m2/s] 10:Dperp_sd 11:Dpar[m2/s] 12:Dpar_sd 13:tMean[s] 14:tMean_sd 15:exited 16:exited_sd 17:fe 18:fe_sd 19:wallTime[s] 20:wallTime_sd 21:cpuTime[s] 22:cpuTime_sd"
+        while read -r ci mesh; do
+            dirs=()
+            fes=""
+            walls=""
+            cpus=""
+            for k in $(seq 1 "$columnReplicates"); do
+                dir=$(columnDir "$ci" "$mesh" "$k")
+                ended "$dir" || continue
+                dirs+=("$dir")
+                fes="$fes $(meanFe "$dir")"
+                walls="$walls $(cat "$dir/wallTime")"
+                cpus="$cpus $(cpuTime "$dir")"
+            done
+            [ "${#dirs[@]}" -gt 0 ] || continue
+            name="ci${ci}_mesh$mesh"
+            rm -rf "$out/$name"
+            percolationStats --out "$out/$name" --group fines --label "$name" \
+                "${dirs[@]}" > "$out/log.$name" 2>&1 ||
+                { echo "percolationStats failed: see $out/log.$name" >&2; return 1; }
+            row=$(awk '
+                /^# 1:/ { for (i = 2; i <= NF; i++) { split($i, a, ":"); n = a[2]; sub(/\[.*/, "", n); col[n] = a[1] } next }
+                /^#/ { next }
+                { print $col["nRuns"], $col["vpSlopeMean"], $col["vpSlopeSd"], $col["DperpMean"], $col["DperpSd"],
+                        $col["DparMean"], $col["DparSd"], $col["tMeanMean"], $col["tMeanSd"],
+                        $col["exitedFractionMean"], $col["exitedFractionSd"]; exit }' "$out/$name/summary.dat")
+            echo "$ci $mesh $(cellSize "$mesh") $(echo "$mesh" | awk -F- '{ print ($1 * $1 + 4 * $1 * $2) * $3 }') $(awk -v n="$ci" 'BEGIN { printf "%.4g", n * 1e-3 / 130 }') $row $(meanSd $fes) $(meanSd $walls) $(meanSd $cpus)"
+        done < <(columnPoints)
+    } > "$out/table.dat"
+    column -t "$out/table.dat" | sed 's/^/  /'
+}
