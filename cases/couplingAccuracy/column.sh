@@ -25,6 +25,9 @@ columnReplicates="${COUPLINGACCURACY_REPLICATES:-3}"
 columnIntervals="${COUPLINGACCURACY_INTERVALS:-26 65 130 325 650}"
 # meshes: nI-nR-nZ (4-3-16 is the case's)
 columnMeshes="${COUPLINGACCURACY_MESHES:-7-4-24 4-3-16 3-2-12 2-2-8}"
+# extra points "couplingInterval:mesh ..." (e.g. the cheapest of the two
+# series combined)
+columnExtra="${COUPLINGACCURACY_EXTRA:-650:3-2-12 650:2-2-8}"
 columnDefaultMesh=4-3-16
 columnDefaultInterval=130
 
@@ -75,12 +78,13 @@ setUpColumn()
 # the points of the study: "couplingInterval mesh", the default one once
 columnPoints()
 {
-    local ci mesh
+    local ci mesh p
     for ci in $columnIntervals; do echo "$ci $columnDefaultMesh"; done
     for mesh in $columnMeshes; do
         [ "$mesh" = "$columnDefaultMesh" ] && [[ " $columnIntervals " == *" $columnDefaultInterval "* ]] && continue
         echo "$columnDefaultInterval $mesh"
     done
+    for p in $columnExtra; do echo "${p%%:*} ${p#*:}"; done
 }
 
 runColumn()
@@ -126,14 +130,14 @@ meanSd()
 # statsColumn: percolationStats of each point, postProcessing/column/table.dat
 statsColumn()
 {
-    local out="postProcessing/column/U$columnU0" ci mesh k dir name dirs fes walls row
+    local out="postProcessing/column/U$columnU0" ci mesh k dir name dirs fes walls cpus row demStep
     mkdir -p "$out"
     command -v percolationStats > /dev/null ||
         { echo "percolationStats missing (build/utilities: run ./Allwmake)" >&2; return 1; }
     {
         echo "# Counter-current percolation at U0 = $columnU0 m/s (cases/couplingAccuracy, column.sh):"
         echo "# mean and sample sd over the replicates (percolationStats, group fines)"
-        echo "# 1:couplingInterval 2:mesh 3:cellSize[D] 4:cells 5:deltaT[s] 6:nRuns 7:vp[m/s] 8:vp_sd 9:Dperp[m2/s] 10:Dperp_sd 11:Dpar[m2/s] 12:Dpar_sd 13:tMean[s] 14:tMean_sd 15:exited 16:exited_sd 17:fe 18:fe_sd 19:wallTime[s] 20:wallTime_sd 21:cpuTime[s] 22:cpuTime_sd"
+        echo "# 1:couplingInterval 2:mesh 3:cellSize[D] 4:cells 5:deltaT[s] 6:nRuns 7:vp[m/s] 8:vp_sd 9:Dperp[m2/s] 10:Dperp_sd 11:Dpar[m2/s] 12:Dpar_sd 13:tMean[s] 14:tMean_sd 15:exited 16:exited_sd 17:fe 18:fe_sd 19:wallTime[s] 20:wallTime_sd 21:cpuTime[s] 22:cpuTime_sd 23:demStep[s] (the logs' DEM time step, the same in every replicate)"
         while read -r ci mesh; do
             dirs=()
             fes=""
@@ -148,6 +152,10 @@ statsColumn()
                 cpus="$cpus $(cpuTime "$dir")"
             done
             [ "${#dirs[@]}" -gt 0 ] || continue
+            demStep=$(for dir in "${dirs[@]}"; do
+                          awk '/^DEM time step of the run/ { print $7; exit }' "$dir/log.percolationFoam"
+                      done | sort -u)
+            [ "$(echo "$demStep" | wc -l)" -eq 1 ] || demStep=differs
             name="ci${ci}_mesh$mesh"
             rm -rf "$out/$name"
             percolationStats --out "$out/$name" --group fines --label "$name" \
@@ -159,7 +167,7 @@ statsColumn()
                 { print $col["nRuns"], $col["vpSlopeMean"], $col["vpSlopeSd"], $col["DperpMean"], $col["DperpSd"],
                         $col["DparMean"], $col["DparSd"], $col["tMeanMean"], $col["tMeanSd"],
                         $col["exitedFractionMean"], $col["exitedFractionSd"]; exit }' "$out/$name/summary.dat")
-            echo "$ci $mesh $(cellSize "$mesh") $(echo "$mesh" | awk -F- '{ print ($1 * $1 + 4 * $1 * $2) * $3 }') $(awk -v n="$ci" 'BEGIN { printf "%.4g", n * 1e-3 / 130 }') $row $(meanSd $fes) $(meanSd $walls) $(meanSd $cpus)"
+            echo "$ci $mesh $(cellSize "$mesh") $(echo "$mesh" | awk -F- '{ print ($1 * $1 + 4 * $1 * $2) * $3 }') $(awk -v n="$ci" 'BEGIN { printf "%.4g", n * 1e-3 / 130 }') $row $(meanSd $fes) $(meanSd $walls) $(meanSd $cpus) $demStep"
         done < <(columnPoints)
     } > "$out/table.dat"
     column -t "$out/table.dat" | sed 's/^/  /'

@@ -12,33 +12,30 @@ if (!exists("out")) out = 'postProcessing'
 bedSummary = system('dirname '.bed).'/summary.dat'
 set datafile missing 'nan'
 
-#--- 1. the fixed bed
-set terminal pngcairo size 1400,520 font ",11"
+#--- 1. the fixed bed: rows the bed depths 12 and 24 D, columns the two eps
+set terminal pngcairo size 1400,1000 font ",11"
 set output out.'/couplingAccuracy_bed.png'
-set multiplot layout 1,2 title 'Fixed bed (D = 5 mm, 12 D deep, frozen) against Ergun: mean +- sd over 3 packings'
+set multiplot layout 2,2 title 'Fixed bed (D = 5 mm, frozen) against Ergun: mean +- sd over 3 packings; solid: divided void fraction (5), dashed: centre (1)'
 set grid
 set xlabel 'gas cell size h / D'
 set xrange [0.8:4.2]
-set key bottom right
-set ylabel 'Ergun error [%] (eps of the packing)'
-set title 'pressure gradient in the bed vs Ergun at the packing''s eps'
-sel(div, u) = sprintf("< awk '!/^#/ && $2 == %d && $3 == %s' %s", div, u, bedSummary)
-plot sel(5, '0.15') u 1:5:6 w yerrorlines lw 2 lc 1 pt 7 t 'divided (5), U0 0.15 m/s', \
-     sel(5, '0.6') u 1:5:6 w yerrorlines lw 2 lc 2 pt 7 t 'divided, 0.6 m/s', \
-     sel(5, '1.5') u 1:5:6 w yerrorlines lw 2 lc 3 pt 7 t 'divided, 1.5 m/s', \
-     sel(1, '0.15') u 1:5:6 w yerrorlines lw 2 lc 1 dt 2 pt 4 t 'centre (1), 0.15 m/s', \
-     sel(1, '0.6') u 1:5:6 w yerrorlines lw 2 lc 2 dt 2 pt 4 t 'centre, 0.6 m/s', \
-     sel(1, '1.5') u 1:5:6 w yerrorlines lw 2 lc 3 dt 2 pt 4 t 'centre, 1.5 m/s', \
-     0 w l lc 'black' notitle
-set ylabel 'error [%] (eps of the run''s own voidfraction)'
-set title 'the same against Ergun at the slab''s mean eps on the mesh'
-plot sel(5, '0.15') u 1:7:8 w yerrorlines lw 2 lc 1 pt 7 t 'divided (5), U0 0.15 m/s', \
-     sel(5, '0.6') u 1:7:8 w yerrorlines lw 2 lc 2 pt 7 t 'divided, 0.6 m/s', \
-     sel(5, '1.5') u 1:7:8 w yerrorlines lw 2 lc 3 pt 7 t 'divided, 1.5 m/s', \
-     sel(1, '0.15') u 1:7:8 w yerrorlines lw 2 lc 1 dt 2 pt 4 t 'centre (1), 0.15 m/s', \
-     sel(1, '0.6') u 1:7:8 w yerrorlines lw 2 lc 2 dt 2 pt 4 t 'centre, 0.6 m/s', \
-     sel(1, '1.5') u 1:7:8 w yerrorlines lw 2 lc 3 dt 2 pt 4 t 'centre, 1.5 m/s', \
-     0 w l lc 'black' notitle
+set key bottom left
+sel(depth, div, u) = sprintf("< awk '!/^#/ && $1 == %d && $3 == %d && $4 == %s' %s", depth, div, u, bedSummary)
+do for [depth in "12 24"] {
+    d = depth + 0
+    do for [c in "6 8"] {
+        k = c + 0
+        set ylabel (k == 6 ? 'error [%] against Ergun at the packing''s eps' : 'error [%] against Ergun at the mesh''s eps')
+        set title sprintf('bed %d D deep: %s', d, (k == 6 ? 'the Ergun error (eps of the packing)' : 'against the run''s own slab eps'))
+        plot sel(d, 5, '0.15') u 2:k:k + 1 w yerrorlines lw 2 lc 1 pt 7 t 'U0 0.15 m/s', \
+             sel(d, 5, '0.6') u 2:k:k + 1 w yerrorlines lw 2 lc 2 pt 7 t '0.6 m/s', \
+             sel(d, 5, '1.5') u 2:k:k + 1 w yerrorlines lw 2 lc 3 pt 7 t '1.5 m/s', \
+             sel(d, 1, '0.15') u 2:k:k + 1 w yerrorlines lw 2 lc 1 dt 2 pt 4 notitle, \
+             sel(d, 1, '0.6') u 2:k:k + 1 w yerrorlines lw 2 lc 2 dt 2 pt 4 notitle, \
+             sel(d, 1, '1.5') u 2:k:k + 1 w yerrorlines lw 2 lc 3 dt 2 pt 4 notitle, \
+             0 w l lc 'black' notitle
+    }
+}
 unset multiplot
 
 #--- 2. the column
