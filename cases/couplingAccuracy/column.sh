@@ -25,15 +25,18 @@ columnReplicates="${COUPLINGACCURACY_REPLICATES:-3}"
 columnIntervals="${COUPLINGACCURACY_INTERVALS:-26 65 130 325 650}"
 # meshes: nI-nR-nZ (4-3-16 is the case's)
 columnMeshes="${COUPLINGACCURACY_MESHES:-7-4-24 4-3-16 3-2-12 2-2-8}"
-# extra points "couplingInterval:mesh ..." (e.g. the cheapest of the two
-# series combined)
-columnExtra="${COUPLINGACCURACY_EXTRA:-650:3-2-12 650:2-2-8}"
+# extra points "couplingInterval:mesh[:divisions] ..." (the cheapest of the
+# two series combined; the centre void fraction, divisions 1)
+columnExtra="${COUPLINGACCURACY_EXTRA:-650:3-2-12 650:2-2-8 130:4-3-16:1 130:2-2-8:1}"
 columnDefaultMesh=4-3-16
 columnDefaultInterval=130
 
+# columnDir couplingInterval mesh k [divisions]
 columnDir()
 {
-    echo "runs/column/U$columnU0/ci$1_mesh$2/rep$3"
+    local div=""
+    [ -n "${4:-}" ] && [ "$4" != 5 ] && div="_div$4"
+    echo "runs/column/U$columnU0/ci$1_mesh$2$div/rep$3"
 }
 
 # cellSize mesh: (V/cells)^(1/3) / D of the O-grid (R 0.075, height 0.24)
@@ -44,10 +47,10 @@ cellSize()
         printf "%.2f\n", (atan2(0, -1) * 0.075^2 * 0.24 / n)^(1 / 3) / 0.01 }'
 }
 
-# setUpColumn dir k couplingInterval mesh
+# setUpColumn dir k couplingInterval mesh [divisions]
 setUpColumn()
 {
-    local dir="$1" k="$2" ci="$3" mesh="$4" nI nR nZ dt wi
+    local dir="$1" k="$2" ci="$3" mesh="$4" div="${5:-5}" nI nR nZ dt wi
     IFS=- read -r nI nR nZ <<< "$mesh"
     rm -rf "$dir"
     mkdir -p "$dir"
@@ -64,6 +67,9 @@ setUpColumn()
     sed -i "s/^\( *couplingInterval  *\)[0-9]*;/\1$ci;/" "$dir/constant/demProperties"
     grep -q "^ *couplingInterval  *$ci;" "$dir/constant/demProperties" ||
         { echo "cannot set couplingInterval in $dir" >&2; return 1; }
+    sed -i "s/^\( *divisions  *\)[0-9]*;/\1$div;/" "$dir/constant/demProperties"
+    grep -q "^ *divisions  *$div;" "$dir/constant/demProperties" ||
+        { echo "cannot set divisions in $dir" >&2; return 1; }
     sed -i -e "s/^deltaT  .*/deltaT          $dt;/" -e "s/^writeInterval  .*/writeInterval   $wi;/" \
         "$dir/system/controlDict"
     grep -q "^deltaT  *$dt;" "$dir/system/controlDict" && grep -q "^writeInterval  *$wi;" "$dir/system/controlDict" ||
@@ -75,27 +81,27 @@ setUpColumn()
         { echo "cannot set the mesh in $dir/constant/geometry" >&2; return 1; }
 }
 
-# the points of the study: "couplingInterval mesh", the default one once
+# the points of the study: "couplingInterval mesh divisions", the default one once
 columnPoints()
 {
     local ci mesh p
-    for ci in $columnIntervals; do echo "$ci $columnDefaultMesh"; done
+    for ci in $columnIntervals; do echo "$ci $columnDefaultMesh 5"; done
     for mesh in $columnMeshes; do
         [ "$mesh" = "$columnDefaultMesh" ] && [[ " $columnIntervals " == *" $columnDefaultInterval "* ]] && continue
-        echo "$columnDefaultInterval $mesh"
+        echo "$columnDefaultInterval $mesh 5"
     done
-    for p in $columnExtra; do echo "${p%%:*} ${p#*:}"; done
+    for p in $columnExtra; do echo "$p:5" | awk -F: '{ print $1, $2, $3 }'; done
 }
 
 runColumn()
 {
-    local todo=() ci mesh k dir
-    # the cheap points first, replicate by replicate
+    local todo=() ci mesh div k dir
+    # replicate by replicate
     for k in $(seq 1 "$columnReplicates"); do
-        while read -r ci mesh; do
-            dir=$(columnDir "$ci" "$mesh" "$k")
+        while read -r ci mesh div; do
+            dir=$(columnDir "$ci" "$mesh" "$k" "$div")
             ended "$dir" && { echo "$dir: already run"; continue; }
-            setUpColumn "$dir" "$k" "$ci" "$mesh" || return 1
+            setUpColumn "$dir" "$k" "$ci" "$mesh" "$div" || return 1
             todo+=("$dir")
         done < <(columnPoints)
     done
@@ -119,6 +125,14 @@ cpuTime()
     awk '/^ExecutionTime/ { t = $3 } END { print t }' "$1/log.percolationFoam"
 }
 
+# bedDp dir: the mean pressure drop without the gas head (inlet - outlet,
+# postProcessing/pressureDrop) over 0.5 to 1 s: the gas through the bed
+bedDp()
+{
+    awk '!/^#/ && $1 >= 0.5 - 1e-9 && $1 <= 1 + 1e-9 { s += $5; n++ } END { if (n) printf "%.2f\n", s / n; else print "nan" }' \
+        "$1"/postProcessing/pressureDrop/0/pressureDrop.dat
+}
+
 # meanSd values...: "mean sd" (sample sd)
 meanSd()
 {
@@ -130,33 +144,35 @@ meanSd()
 # statsColumn: percolationStats of each point, postProcessing/column/table.dat
 statsColumn()
 {
-    local out="postProcessing/column/U$columnU0" ci mesh k dir name dirs fes walls cpus row demStep
+    local out="postProcessing/column/U$columnU0" ci mesh div k dir name dirs fes walls cpus dps row demStep
     mkdir -p "$out"
     command -v percolationStats > /dev/null ||
         { echo "percolationStats missing (build/utilities: run ./Allwmake)" >&2; return 1; }
     {
         echo "# Counter-current percolation at U0 = $columnU0 m/s (cases/couplingAccuracy, column.sh):"
         echo "# mean and sample sd over the replicates (percolationStats, group fines)"
-        echo "# 1:couplingInterval 2:mesh 3:cellSize[D] 4:cells 5:deltaT[s] 6:nRuns 7:vp[m/s] 8:vp_sd 9:Dperp[m2/s] 10:Dperp_sd 11:Dpar[m2/s] 12:Dpar_sd 13:tMean[s] 14:tMean_sd 15:exited 16:exited_sd 17:fe 18:fe_sd 19:wallTime[s] 20:wallTime_sd 21:cpuTime[s] 22:cpuTime_sd 23:demStep[s] (the logs' DEM time step, the same in every replicate)"
-        while read -r ci mesh; do
+        echo "# 1:couplingInterval 2:mesh 3:cellSize[D] 4:cells 5:deltaT[s] 6:nRuns 7:vp[m/s] 8:vp_sd 9:Dperp[m2/s] 10:Dperp_sd 11:Dpar[m2/s] 12:Dpar_sd 13:tMean[s] 14:tMean_sd 15:exited 16:exited_sd 17:fe 18:fe_sd 19:wallTime[s] 20:wallTime_sd 21:cpuTime[s] 22:cpuTime_sd 23:demStep[s] (the logs' DEM time step, the same in every replicate) 24:dp[Pa] 25:dp_sd (pressure drop without the gas head, mean over 0.5-1 s) 26:divisions"
+        while read -r ci mesh div; do
             dirs=()
             fes=""
             walls=""
             cpus=""
+            dps=""
             for k in $(seq 1 "$columnReplicates"); do
-                dir=$(columnDir "$ci" "$mesh" "$k")
+                dir=$(columnDir "$ci" "$mesh" "$k" "$div")
                 ended "$dir" || continue
                 dirs+=("$dir")
                 fes="$fes $(meanFe "$dir")"
                 walls="$walls $(cat "$dir/wallTime")"
                 cpus="$cpus $(cpuTime "$dir")"
+                dps="$dps $(bedDp "$dir")"
             done
             [ "${#dirs[@]}" -gt 0 ] || continue
             demStep=$(for dir in "${dirs[@]}"; do
                           awk '/^DEM time step of the run/ { print $7; exit }' "$dir/log.percolationFoam"
                       done | sort -u)
             [ "$(echo "$demStep" | wc -l)" -eq 1 ] || demStep=differs
-            name="ci${ci}_mesh$mesh"
+            name=$(basename "$(dirname "$(columnDir "$ci" "$mesh" 1 "$div")")")
             rm -rf "$out/$name"
             percolationStats --out "$out/$name" --group fines --label "$name" \
                 "${dirs[@]}" > "$out/log.$name" 2>&1 ||
@@ -167,8 +183,73 @@ statsColumn()
                 { print $col["nRuns"], $col["vpSlopeMean"], $col["vpSlopeSd"], $col["DperpMean"], $col["DperpSd"],
                         $col["DparMean"], $col["DparSd"], $col["tMeanMean"], $col["tMeanSd"],
                         $col["exitedFractionMean"], $col["exitedFractionSd"]; exit }' "$out/$name/summary.dat")
-            echo "$ci $mesh $(cellSize "$mesh") $(echo "$mesh" | awk -F- '{ print ($1 * $1 + 4 * $1 * $2) * $3 }') $(awk -v n="$ci" 'BEGIN { printf "%.4g", n * 1e-3 / 130 }') $row $(meanSd $fes) $(meanSd $walls) $(meanSd $cpus) $demStep"
+            echo "$ci $mesh $(cellSize "$mesh") $(echo "$mesh" | awk -F- '{ print ($1 * $1 + 4 * $1 * $2) * $3 }') $(awk -v n="$ci" 'BEGIN { printf "%.4g", n * 1e-3 / 130 }') $row $(meanSd $fes) $(meanSd $walls) $(meanSd $cpus) $demStep $(meanSd $dps) $div"
         done < <(columnPoints)
     } > "$out/table.dat"
     column -t "$out/table.dat" | sed 's/^/  /'
+}
+
+#------------------------------------------------------------------------------
+# Part 2b: near hold-up (U0 2.4 m/s, replicate 1, the first second only),
+# the coupling interval where the fines fly free above the bed. A fine's
+# drag held over a gas step is an explicit update: in free gas it is stable
+# only for deltaT < 2 tau, tau = m / (dF/du) its linearised relaxation time
+# (Schiller-Naumann: 0.86 ms at a slip of 1 m/s, 0.52 ms at 2.4 m/s,
+# 0.38 ms at 4 m/s for d = 0.714 mm glass in air). Measures over 0.5-1 s:
+# the fines' mean f_e, their mean height and, in the last .vtp, their rms
+# speed and the count above the bed top.
+holdupU0="${COUPLINGACCURACY_HOLDUP_U0:-2.4}"
+holdupIntervals="${COUPLINGACCURACY_HOLDUP_INTERVALS:-26 130 325 650}"
+
+holdupDir()
+{
+    echo "runs/holdup/U$holdupU0/ci$1/rep1"
+}
+
+runHoldup()
+{
+    local todo=() ci dir saved="$columnU0"
+    columnU0="$holdupU0"
+    for ci in $holdupIntervals; do
+        dir=$(holdupDir "$ci")
+        ended "$dir" && { echo "$dir: already run"; continue; }
+        setUpColumn "$dir" 1 "$ci" "$columnDefaultMesh" || { columnU0="$saved"; return 1; }
+        sed -i "s/^endTime  .*/endTime         1;/" "$dir/system/controlDict"
+        todo+=("$dir")
+    done
+    columnU0="$saved"
+    [ "${#todo[@]}" -eq 0 ] || runAll "${todo[@]}"
+}
+
+tableHoldup()
+{
+    local out="postProcessing/holdup/U$holdupU0" ci dir vtp
+    mkdir -p "$out"
+    {
+        echo "# Near hold-up: U0 = $holdupU0 m/s, replicate 1, 0 to 1 s (cases/couplingAccuracy, column.sh)"
+        echo "# 1:couplingInterval 2:deltaT[s] 3:fe (mean over 0.5-1 s) 4:fe_min 5:fe_max (over the gas steps of 0.5-1 s) 6:meanZ[m] (0.5-1 s) 7:finesLeft 8:rmsSpeed[m/s] 9:above (fines above z = 0.155 m; both in the .vtp at 1 s) 10:dp[Pa] 11:cpuTime[s]"
+        for ci in $holdupIntervals; do
+            dir=$(holdupDir "$ci")
+            ended "$dir" || continue
+            vtp="$dir/VTK/$(sed -n 's/.*file="\([^"]*\)".*/\1/p' "$dir/VTK/particles.pvd" | tail -n 1)"
+            printf '%s %s %s %s %s\n' "$ci" "$(awk -v n="$ci" 'BEGIN { printf "%.4g", n * 1e-3 / 130 }')" \
+                "$(awk -F '\t' '/^# time/ { for (i = 1; i <= NF; i++) if ($i == "fines:fe") c = i; next }
+                      /^#/ { next }
+                      $1 >= 0.5 && $1 <= 1 + 1e-9 && $(c - 3) > 0 { s += $c; n++; if (n == 1 || $c < lo) lo = $c; if (n == 1 || $c > hi) hi = $c }
+                      END { printf "%.4f %.4f %.4f", s / n, lo, hi }' "$dir/postProcessing/groupForces/0/groupForces.dat")" \
+                "$(awk '!/^#/ && $1 >= 0.5 && $1 <= 1 + 1e-9 { s += $4; n++ } END { printf "%.5f", s / n }' "$dir/postProcessing/percolation/0/samples.dat")" \
+                "$(paste -d ' ' <(vtpValues "$vtp" group) <(vtpValues "$vtp" Points) <(vtpValues "$vtp" velocity) |
+                   awk '$1 == 1 { n++; s += $5^2 + $6^2 + $7^2; if ($4 > 0.155) a++ } END { printf "%d %.4f %d", n, sqrt(s / n), a }') $(bedDp "$dir") $(cpuTime "$dir")"
+        done
+    } > "$out/table.dat"
+    column -t "$out/table.dat" | sed 's/^/  /'
+}
+
+# vtpValues vtp name: the values of a DataArray, one line per particle
+vtpValues()
+{
+    awk -v name="$2" '
+        /<DataArray/ { inside = ($0 ~ "Name=\"" name "\""); next }
+        /<\/DataArray>/ { inside = 0; next }
+        inside { print }' "$1"
 }
