@@ -4,12 +4,13 @@
 # statistics of cases/counterCurrent (the full column, D/d = 14, 500 fines,
 # frozen bed) with the gas at one superficial velocity U0, against
 #   - the coupling interval N (DEM steps per gas step) at the same DEM step:
-#     deltaT = N x 1 ms / 130, so the DEM step stays the one the case derives
+#     deltaT = N x 1 ms / 130, so the DEM step stays the one the case derived with 1 ms
 #     (1 ms / 130 = 7.69e-6 s, 0.1995 x the fines' Rayleigh time) and only
 #     how often the gas and the gas forces are updated changes; N divides
 #     650, so the sampling interval (5 ms) and the write interval (0.25 s)
-#     stay whole numbers of gas steps. The default of the case is N = 130
-#     (deltaT 1 ms, couplingInterval 0: derived);
+#     stay whole numbers of gas steps. N = 130 (deltaT 1 ms) was the
+#     default of the case when this study was made; after it, the case's
+#     deltaT is 5 ms (its derived N is then 649: a DEM step 0.15% longer);
 #   - the gas cell size, at N = 130: the O-grid of the case with other cell
 #     counts (constant/geometry: _nI across the inner square, _nR from it to
 #     the wall, _nZ along the axis). Its size is quoted as the edge of the
@@ -190,12 +191,13 @@ statsColumn()
 }
 
 #------------------------------------------------------------------------------
-# Part 2b: near hold-up (U0 2.4 m/s, replicate 1, the first second only),
-# the coupling interval where the fines fly free above the bed. A fine's
-# drag held over a gas step is an explicit update: in free gas it is stable
-# only for deltaT < 2 tau, tau = m / (dF/du) its linearised relaxation time
-# (Schiller-Naumann: 0.86 ms at a slip of 1 m/s, 0.52 ms at 2.4 m/s,
-# 0.38 ms at 4 m/s for d = 0.714 mm glass in air). Measures over 0.5-1 s:
+# Part 2b: near hold-up (U0 2.4 m/s, replicate 1, the first second only):
+# the coupling interval where the gas holds the fines at the bed top and
+# the Courant number is highest (about 2.5 at deltaT 5 ms). (A fine's drag
+# held over a gas step is an explicit update, stable for deltaT < 2 tau,
+# tau = m / (dF/du) its linearised relaxation time: with Schiller-Naumann
+# 0.86 s at a slip of 1 m/s, 0.52 s at 2.4 m/s, 0.33 s at 5 m/s for
+# d = 0.714 mm glass in air, far above any gas step here.) Measures over 0.5-1 s:
 # the fines' mean f_e, their mean height and, in the last .vtp, their rms
 # speed and the count above the bed top.
 holdupU0="${COUPLINGACCURACY_HOLDUP_U0:-2.4}"
