@@ -191,7 +191,7 @@ statsColumn()
 }
 
 #------------------------------------------------------------------------------
-# Part 2b: near hold-up (U0 2.4 m/s, replicate 1, the first second only):
+# Part 2b: near hold-up (U0 2.4 m/s, replicates 1-3, the first second only):
 # the coupling interval where the gas holds the fines at the bed top and
 # the Courant number is highest (about 2.5 at deltaT 5 ms). (A fine's drag
 # held over a gas step is an explicit update, stable for deltaT < 2 tau,
@@ -202,22 +202,26 @@ statsColumn()
 # speed and the count above the bed top.
 holdupU0="${COUPLINGACCURACY_HOLDUP_U0:-2.4}"
 holdupIntervals="${COUPLINGACCURACY_HOLDUP_INTERVALS:-26 130 325 650}"
+holdupReplicates="${COUPLINGACCURACY_HOLDUP_REPLICATES:-3}"
 
+# holdupDir couplingInterval k
 holdupDir()
 {
-    echo "runs/holdup/U$holdupU0/ci$1/rep1"
+    echo "runs/holdup/U$holdupU0/ci$1/rep$2"
 }
 
 runHoldup()
 {
-    local todo=() ci dir saved="$columnU0"
+    local todo=() ci dir k saved="$columnU0"
     columnU0="$holdupU0"
-    for ci in $holdupIntervals; do
-        dir=$(holdupDir "$ci")
-        ended "$dir" && { echo "$dir: already run"; continue; }
-        setUpColumn "$dir" 1 "$ci" "$columnDefaultMesh" || { columnU0="$saved"; return 1; }
-        sed -i "s/^endTime  .*/endTime         1;/" "$dir/system/controlDict"
-        todo+=("$dir")
+    for k in $(seq 1 "$holdupReplicates"); do
+        for ci in $holdupIntervals; do
+            dir=$(holdupDir "$ci" "$k")
+            ended "$dir" && { echo "$dir: already run"; continue; }
+            setUpColumn "$dir" "$k" "$ci" "$columnDefaultMesh" || { columnU0="$saved"; return 1; }
+            sed -i "s/^endTime  .*/endTime         1;/" "$dir/system/controlDict"
+            todo+=("$dir")
+        done
     done
     columnU0="$saved"
     [ "${#todo[@]}" -eq 0 ] || runAll "${todo[@]}"
@@ -225,13 +229,14 @@ runHoldup()
 
 tableHoldup()
 {
-    local out="postProcessing/holdup/U$holdupU0" ci dir vtp
+    local out="postProcessing/holdup/U$holdupU0" ci dir vtp k
     mkdir -p "$out"
     {
-        echo "# Near hold-up: U0 = $holdupU0 m/s, replicate 1, 0 to 1 s (cases/couplingAccuracy, column.sh)"
-        echo "# 1:couplingInterval 2:deltaT[s] 3:fe (mean over 0.5-1 s) 4:fe_min 5:fe_max (over the gas steps of 0.5-1 s) 6:meanZ[m] (0.5-1 s) 7:finesLeft 8:rmsSpeed[m/s] 9:above (fines above z = 0.155 m; both in the .vtp at 1 s) 10:dp[Pa] 11:cpuTime[s]"
+        echo "# Near hold-up: U0 = $holdupU0 m/s, 0 to 1 s (cases/couplingAccuracy, column.sh), one row per run"
+        echo "# 1:couplingInterval 2:deltaT[s] 3:fe (mean over 0.5-1 s) 4:fe_min 5:fe_max (over the gas steps of 0.5-1 s) 6:meanZ[m] (0.5-1 s) 7:finesLeft 8:rmsSpeed[m/s] 9:above (fines above z = 0.155 m; both in the .vtp at 1 s) 10:dp[Pa] 11:cpuTime[s] 12:replicate"
+        for k in $(seq 1 "$holdupReplicates"); do
         for ci in $holdupIntervals; do
-            dir=$(holdupDir "$ci")
+            dir=$(holdupDir "$ci" "$k")
             ended "$dir" || continue
             vtp="$dir/VTK/$(sed -n 's/.*file="\([^"]*\)".*/\1/p' "$dir/VTK/particles.pvd" | tail -n 1)"
             printf '%s %s %s %s %s\n' "$ci" "$(awk -v n="$ci" 'BEGIN { printf "%.4g", n * 1e-3 / 130 }')" \
@@ -241,7 +246,8 @@ tableHoldup()
                       END { printf "%.4f %.4f %.4f", s / n, lo, hi }' "$dir/postProcessing/groupForces/0/groupForces.dat")" \
                 "$(awk '!/^#/ && $1 >= 0.5 && $1 <= 1 + 1e-9 { s += $4; n++ } END { printf "%.5f", s / n }' "$dir/postProcessing/percolation/0/samples.dat")" \
                 "$(paste -d ' ' <(vtpValues "$vtp" group) <(vtpValues "$vtp" Points) <(vtpValues "$vtp" velocity) |
-                   awk '$1 == 1 { n++; s += $5^2 + $6^2 + $7^2; if ($4 > 0.155) a++ } END { printf "%d %.4f %d", n, sqrt(s / n), a }') $(bedDp "$dir") $(cpuTime "$dir")"
+                   awk '$1 == 1 { n++; s += $5^2 + $6^2 + $7^2; if ($4 > 0.155) a++ } END { printf "%d %.4f %d", n, sqrt(s / n), a }') $(bedDp "$dir") $(cpuTime "$dir") $k"
+        done
         done
     } > "$out/table.dat"
     column -t "$out/table.dat" | sed 's/^/  /'
