@@ -19,6 +19,7 @@ struct ContactBatch
 
     // bookkeeping (not used by the kernel)
     std::size_t entry[capacity];
+    int self[capacity];
     int partner[capacity];
     /// Index of the pair constants held by each lane (filled when it changes).
     std::size_t pair[capacity];

@@ -25,10 +25,11 @@ void NeighbourList::clear()
     hist.clear();
     tStart.assign(1, 0);
     tPos.clear();
+    tSplit.clear();
     forceI.clear();
     torqueI.clear();
-    tForce.clear();
-    tTorque.clear();
+    torqueJ.clear();
+    tEntry.clear();
     touching.clear();
 }
 
@@ -266,13 +267,11 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
 
     detail::reserveFor(forceI, total);
     detail::reserveFor(torqueI, total);
-    detail::reserveFor(tForce, total);
-    detail::reserveFor(tTorque, total);
+    detail::reserveFor(torqueJ, total);
     detail::reserveFor(touching, total);
     forceI.assign(total, Vec3::Zero());
     torqueI.assign(total, Vec3::Zero());
-    tForce.assign(total, Vec3::Zero());
-    tTorque.assign(total, Vec3::Zero());
+    torqueJ.assign(total, Vec3::Zero());
     touching.assign(total, 1);
     buildTransposed();
     reserveSpare();
@@ -301,10 +300,23 @@ void NeighbourList::buildTransposed()
     detail::reserveFor(tPos, nbr.size());
     tPos.resize(nbr.size());
     count_.assign(n, 0);
-    for (std::size_t k = 0; k < nbr.size(); ++k)
+    tSplit.assign(n, 0);
+    detail::reserveFor(tEntry, nbr.size());
+    tEntry.resize(nbr.size());
+    for (std::size_t i = 0; i < n; ++i)
     {
-        const std::size_t j = std::size_t(nbr[k]);
-        tPos[k] = tStart[j] + count_[j]++;
+        for (std::size_t k = start[i]; k < start[i + 1]; ++k)
+        {
+            const std::size_t j = std::size_t(nbr[k]);
+            const std::size_t q = tStart[j] + count_[j]++;
+            tPos[k] = q;
+            tEntry[q] = k;
+            tSplit[j] += i < j ? 1 : 0;
+        }
+    }
+    for (std::size_t j = 0; j < n; ++j)
+    {
+        tSplit[j] += tStart[j];
     }
 }
 
@@ -362,8 +374,7 @@ void NeighbourList::renumber(const std::vector<long>& newIndex, std::size_t newS
     hist.swap(h);
     forceI.assign(nbr.size(), Vec3::Zero());
     torqueI.assign(nbr.size(), Vec3::Zero());
-    tForce.assign(nbr.size(), Vec3::Zero());
-    tTorque.assign(nbr.size(), Vec3::Zero());
+    torqueJ.assign(nbr.size(), Vec3::Zero());
     touching.assign(nbr.size(), 1);
     buildTransposed();
 }
@@ -372,8 +383,9 @@ std::size_t NeighbourList::memoryBytes() const
 {
     std::size_t bytes = start.capacity() * sizeof(std::size_t) + nbr.capacity() * sizeof(int)
          + hist.capacity() * sizeof(ContactHistory) + tStart.capacity() * sizeof(std::size_t)
-         + tPos.capacity() * sizeof(std::size_t)
-         + (forceI.capacity() + torqueI.capacity() + tForce.capacity() + tTorque.capacity()) * sizeof(Vec3)
+         + (tPos.capacity() + tSplit.capacity()) * sizeof(std::size_t)
+         + (forceI.capacity() + torqueI.capacity() + torqueJ.capacity()) * sizeof(Vec3)
+         + tEntry.capacity() * sizeof(std::size_t)
          + touching.capacity() + count_.capacity() * sizeof(std::size_t)
          + prevStart_.capacity() * sizeof(std::size_t) + prevNbr_.capacity() * sizeof(int)
          + prevHist_.capacity() * sizeof(ContactHistory)

@@ -167,8 +167,7 @@ public:
     {
         forceI.assign(nbr.size(), Vec3::Zero());
         torqueI.assign(nbr.size(), Vec3::Zero());
-        tForce.assign(nbr.size(), Vec3::Zero());
-        tTorque.assign(nbr.size(), Vec3::Zero());
+        torqueJ.assign(nbr.size(), Vec3::Zero());
         touching.assign(nbr.size(), 1);
         buildTransposed();
         reserveSpare();
@@ -185,14 +184,16 @@ public:
     /// q = tStart[j] .. tStart[j+1]-1 (in increasing k); tPos[k] = q.
     std::vector<std::size_t> tStart;
     std::vector<std::size_t> tPos;
+    /// tStart[j] <= tSplit[j] <= tStart[j+1]: the transposed entries of j
+    /// from rows before j, then those from rows after it.
+    std::vector<std::size_t> tSplit;
     /// Per-entry results of the last force evaluation.
     std::vector<Vec3> forceI;   ///< contact force on i
     std::vector<Vec3> torqueI;  ///< torque on i
-    /// The partner's side in transposed order (read in sequence when the
-    /// forces are gathered per particle): tForce[tPos[k]] = forceI[k] (the
-    /// force on j is minus it), tTorque[tPos[k]] = torque on j.
-    std::vector<Vec3> tForce;
-    std::vector<Vec3> tTorque;
+    std::vector<Vec3> torqueJ;  ///< torque on the partner j
+    /// Transposed order: tEntry[q] = k for tPos[k] = q (the entries of
+    /// partner j are read through it when the forces are gathered).
+    std::vector<std::size_t> tEntry;
     std::vector<char> touching; ///< the pair touched at the last evaluation
     /// Work space of the force evaluation, one batch per thread.
     std::vector<detail::ContactBatch> batches;

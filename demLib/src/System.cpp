@@ -128,6 +128,38 @@ bool wallContact(const WallParams& w, const Vec3& point, const Vec3& x, double r
     return false;
 }
 
+/// Whether a sphere of radius r at x can touch the wall after moving by
+/// less than margin: its surface within margin of the wall (a bound: the
+/// distances below change by at most the displacement).
+bool wallNear(const WallParams& w, const Vec3& point, const Vec3& x, double r, double margin)
+{
+    const double reach = r + margin;
+    switch (w.type)
+    {
+    case WallType::plane:
+        return (x - point).dot(w.normal) < reach;
+    case WallType::rectangle:
+    {
+        const Vec3 a2 = w.normal.cross(w.axis1);
+        const Vec3 d = x - point;
+        const double u = std::clamp(d.dot(w.axis1), -w.halfLength1, w.halfLength1);
+        const double v = std::clamp(d.dot(a2), -w.halfLength2, w.halfLength2);
+        return (d - u * w.axis1 - v * a2).squaredNorm() < reach * reach;
+    }
+    case WallType::cylinder:
+    {
+        const Vec3 d = x - point;
+        const double s = d.dot(w.axis);
+        if (s < w.axialMin - margin || s > w.axialMax + margin)
+        {
+            return false;
+        }
+        return w.radius - (d - s * w.axis).norm() < reach;
+    }
+    }
+    return true;
+}
+
 template<class T>
 void writeVector(std::ofstream& os, const std::vector<T>& v)
 {
@@ -510,6 +542,7 @@ std::int64_t System::addParticle(int group, double diameter, const Vec3& x, cons
     p_.contactForce.push_back(Vec3::Zero());
     p_.externalForce.push_back(Vec3::Zero());
     xAtBuild_.push_back(x);
+    wallNear_.push_back(~std::uint64_t(0));
     frozen_.push_back(g.frozen ? 1 : 0);
     for (auto& h : wallHistory_)
     {
@@ -680,8 +713,46 @@ void System::rebuildNeighbours()
 {
     list_->build(p_.x, p_.radius, frozen_, skin_, nThreads_, generation_);
     xAtBuild_ = p_.x;
+    updateWallNear(true);
     ++stats_.neighbourBuilds;
     stats_.neighbourPairs = list_->size();
+}
+
+void System::updateWallNear(bool clearFar)
+{
+    // Walls a particle can reach before the next rebuild (it moves less
+    // than half the skin until then): the force evaluation skips the
+    // others. Their history is cleared here, as the evaluation would have
+    // done (no contact now, none until the next rebuild). A moving wall,
+    // and any wall beyond the 64 of the mask, is always evaluated.
+    const std::size_t n = p_.size();
+    const std::size_t nw = walls_.size();
+    wallNear_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        std::uint64_t near = 0;
+        const std::size_t g = std::size_t(p_.group[i]);
+        for (std::size_t w = 0; w < nw; ++w)
+        {
+            const bool moving = walls_[w].velocity != Vec3::Zero();
+            if (w >= 64 || moving
+                || (wallActsOn_[w][g] && wallNear(walls_[w], walls_[w].point, xAtBuild_[i], p_.radius[i], skin_)))
+            {
+                if (w < 64)
+                {
+                    near |= std::uint64_t(1) << w;
+                }
+                continue;
+            }
+            ContactHistory& h = wallHistory_[w][i];
+            if (clearFar && (h.tangential.x() != 0 || h.tangential.y() != 0 || h.tangential.z() != 0
+                || h.rolling.x() != 0 || h.rolling.y() != 0 || h.rolling.z() != 0))
+            {
+                h = ContactHistory();
+            }
+        }
+        wallNear_[i] = near;
+    }
 }
 
 bool System::wallActive(std::size_t w) const
@@ -714,6 +785,38 @@ void System::computeForces(double kickHalf, bool advanceHistory)
 
     // Pairs in contact are collected in batches and evaluated by the
     // vectorised kernel (the law of ContactLaw.hpp, same operations).
+    // The arrays are read through local pointers: stores into the batch and
+    // the flags (char) would otherwise make the compiler reload every
+    // vector's data pointer after each store.
+    const Vec3* __restrict X = p_.x.data();
+    const Vec3* __restrict V = p_.v.data();
+    const Vec3* __restrict W = p_.omega.data();
+    const double* __restrict R = p_.radius.data();
+    const double* __restrict IM = p_.invMass.data();
+    const int* __restrict G = p_.group.data();
+    const int* __restrict GM = groupMaterial_.data();
+    const PairConstants* __restrict PC = pairConstants_.data();
+    const std::size_t* __restrict LS = L.start.data();
+    const int* __restrict NB = L.nbr.data();
+    ContactHistory* __restrict H = L.hist.data();
+    char* __restrict TOUCH = L.touching.data();
+    Vec3* __restrict FI = L.forceI.data();
+    Vec3* __restrict TI = L.torqueI.data();
+    Vec3* __restrict TJ = L.torqueJ.data();
+    // One thread: the pair forces are summed per particle as they are
+    // computed (in the order of the entries); with more, each particle
+    // gathers them from the per-entry arrays afterwards in the same order
+    // (the transposed entries of the rows before its own, its own, those of
+    // the rows after), so the sums are the same bit for bit.
+    const bool direct = nThreads_ == 1;
+    if (direct && !(accClean_ && accForce_.size() == n))
+    {
+        accForce_.assign(n, Vec3::Zero());
+        accTorque_.assign(n, Vec3::Zero());
+    }
+    accClean_ = false;
+    Vec3* __restrict AF = accForce_.data();
+    Vec3* __restrict AT = accTorque_.data();
     #pragma omp parallel num_threads(nThreads_)
     {
         double myWorst = 0;
@@ -728,7 +831,7 @@ void System::computeForces(double kickHalf, bool advanceHistory)
             for (int l = 0; l < nb; ++l)
             {
                 const std::size_t k = B.entry[l];
-                ContactHistory& h = L.hist[k];
+                ContactHistory& h = H[k];
                 h.tangential = Vec3(B.hx[l], B.hy[l], B.hz[l]);
                 Vec3 m(B.mx[l], B.my[l], B.mz[l]);
                 const double ri = B.ri[l];
@@ -744,16 +847,25 @@ void System::computeForces(double kickHalf, bool advanceHistory)
                     g.iStar = 1.0 / (invMi / (1.4 * ri * ri) + invMj / (1.4 * rj * rj));
                     PairConstants c;
                     c.muR = B.muR[l];
-                    c.etaR = pairConstants_[B.pair[l]].etaR;
+                    c.etaR = PC[B.pair[l]].etaR;
                     m = epsdRolling(g, c, B.fcn[l], h, dt);
                 }
                 const Vec3 tanTorque(B.ttx[l], B.tty[l], B.ttz[l]);
                 const Vec3 f(B.fx[l], B.fy[l], B.fz[l]);
-                L.forceI[k] = f;
-                L.torqueI[k] = ri * tanTorque + m;
-                const std::size_t q = L.tPos[k];
-                L.tForce[q] = f;
-                L.tTorque[q] = rj * tanTorque - m;
+                const Vec3 ti = ri * tanTorque + m;
+                const Vec3 tj = rj * tanTorque - m;
+                FI[k] = f;
+                TI[k] = ti;
+                TJ[k] = tj;
+                if (direct)
+                {
+                    const std::size_t i = std::size_t(B.self[l]);
+                    const std::size_t j = std::size_t(B.partner[l]);
+                    AF[i] += f;
+                    AT[i] += ti;
+                    AF[j] -= f;
+                    AT[j] += tj;
+                }
                 if (B.ratio[l] > myWorst)
                 {
                     myWorst = B.ratio[l];
@@ -766,18 +878,18 @@ void System::computeForces(double kickHalf, bool advanceHistory)
         #pragma omp for schedule(dynamic, 256) nowait
         for (std::size_t i = 0; i < n; ++i)
         {
-            const std::size_t k0 = L.start[i];
-            const std::size_t k1 = L.start[i + 1];
+            const std::size_t k0 = LS[i];
+            const std::size_t k1 = LS[i + 1];
             if (k0 == k1)
             {
                 continue;
             }
-            const Vec3 xi = p_.x[i];
-            const Vec3 vi = p_.v[i];
-            const Vec3 wi = p_.omega[i];
-            const double ri = p_.radius[i];
-            const double invMi = p_.invMass[i];
-            const std::size_t mati = std::size_t(groupMaterial_[std::size_t(p_.group[i])]);
+            const Vec3 xi = X[i];
+            const Vec3 vi = V[i];
+            const Vec3 wi = W[i];
+            const double ri = R[i];
+            const double invMi = IM[i];
+            const std::size_t mati = std::size_t(GM[std::size_t(G[i])]);
             constexpr std::size_t cap = std::size_t(detail::ContactBatch::capacity);
             for (std::size_t kb = k0; kb < k1; kb += cap)
             {
@@ -791,23 +903,23 @@ void System::computeForces(double kickHalf, bool advanceHistory)
                 int end = nb;
                 for (std::size_t k = kb; k < ke; ++k)
                 {
-                    const std::size_t j = std::size_t(L.nbr[k]);
-                    const Vec3 d = p_.x[j] - xi;
-                    const double rj = p_.radius[j];
+                    const std::size_t j = std::size_t(NB[k]);
+                    const Vec3 d = X[j] - xi;
+                    const double rj = R[j];
                     const double rs = ri + rj;
                     const double dist2 = d.squaredNorm();
                     const bool touch = dist2 < rs * rs;
-                    if (!touch & (L.touching[k] != 0))
+                    if (!touch & (TOUCH[k] != 0))
                     {
                         // separation: written once (most pairs of the list never touch)
-                        L.hist[k] = ContactHistory();
-                        L.forceI[k].setZero();
-                        L.torqueI[k].setZero();
-                        L.tForce[L.tPos[k]].setZero();
-                        L.tTorque[L.tPos[k]].setZero();
+                        H[k] = ContactHistory();
+                        FI[k].setZero();
+                        TI[k].setZero();
+                        TJ[k].setZero();
                     }
-                    L.touching[k] = touch ? 1 : 0;
+                    TOUCH[k] = touch ? 1 : 0;
                     B.entry[end] = k;
+                    B.self[end] = int(i);
                     B.partner[end] = int(j);
                     B.dx[end] = d.x();
                     B.dy[end] = d.y();
@@ -820,13 +932,13 @@ void System::computeForces(double kickHalf, bool advanceHistory)
                 {
                     const std::size_t k = B.entry[l];
                     const std::size_t j = std::size_t(B.partner[l]);
-                    const std::size_t pc = mati * nm + std::size_t(groupMaterial_[std::size_t(p_.group[j])]);
-                    const Vec3& vj = p_.v[j];
-                    const Vec3& wj = p_.omega[j];
-                    const Vec3& ht = L.hist[k].tangential;
+                    const std::size_t pc = mati * nm + std::size_t(GM[std::size_t(G[j])]);
+                    const Vec3 vj = V[j];
+                    const Vec3 wj = W[j];
+                    const Vec3 ht = H[k].tangential;
                     B.ri[l] = ri;
                     B.invMi[l] = invMi;
-                    B.invMj[l] = p_.invMass[j];
+                    B.invMj[l] = IM[j];
                     B.vx[l] = vi.x() - vj.x();
                     B.vy[l] = vi.y() - vj.y();
                     B.vz[l] = vi.z() - vj.z();
@@ -839,7 +951,7 @@ void System::computeForces(double kickHalf, bool advanceHistory)
                     if (B.pair[l] != pc)
                     {
                         // the lane keeps the constants of its last pair type
-                        const PairConstants& c = pairConstants_[pc];
+                        const PairConstants& c = PC[pc];
                         B.pair[l] = pc;
                         B.eStar[l] = c.eStar;
                         B.muS[l] = c.muS;
@@ -898,29 +1010,36 @@ void System::computeForces(double kickHalf, bool advanceHistory)
         #pragma omp for schedule(static) reduction(+ : wallContacts)
         for (std::size_t i = 0; i < n; ++i)
         {
+            Vec3 f = Vec3::Zero();
+            Vec3 t = Vec3::Zero();
+            if (direct)
+            {
+                // read and cleared for the next evaluation
+                f = AF[i];
+                t = AT[i];
+                AF[i].setZero();
+                AT[i].setZero();
+            }
             // frozen particles need no force (refreshFrozenContactForces)
             if (frozen_[i])
             {
                 continue;
             }
-            Vec3 f = Vec3::Zero();
-            Vec3 t = Vec3::Zero();
-            for (std::size_t k = L.start[i]; k < L.start[i + 1]; ++k)
+            if (!direct)
             {
-                f += L.forceI[k];
-                t += L.torqueI[k];
-            }
-            for (std::size_t q = L.tStart[i]; q < L.tStart[i + 1]; ++q)
-            {
-                f -= L.tForce[q];
-                t += L.tTorque[q];
+                gatherPairForces(i, f, t);
             }
             const int gi = p_.group[i];
             {
                 const double ri = p_.radius[i];
                 const std::size_t mati = std::size_t(groupMaterial_[std::size_t(gi)]);
+                const std::uint64_t near = wallNear_[i];
                 for (std::size_t w = 0; w < nw; ++w)
                 {
+                    if (w < 64 && ((near >> w) & 1) == 0)
+                    {
+                        continue;
+                    }
                     ContactHistory& h = wallHistory_[w][i];
                     WallContact wc;
                     if (!wallOn[w] || !wallActsOn_[w][std::size_t(gi)]
@@ -985,6 +1104,7 @@ void System::computeForces(double kickHalf, bool advanceHistory)
         }
     }
     stats_.wallContacts = wallContacts;
+    accClean_ = direct;
 
     if (worstRatio <= overlapLimit && worstWallRatio <= overlapLimit)
     {
@@ -1018,6 +1138,29 @@ void System::computeForces(double kickHalf, bool advanceHistory)
     }
 }
 
+void System::gatherPairForces(std::size_t i, Vec3& f, Vec3& t) const
+{
+    // the order in which one thread adds them as it goes through the entries
+    const NeighbourList& L = *list_;
+    for (std::size_t q = L.tStart[i]; q < L.tSplit[i]; ++q)
+    {
+        const std::size_t k = L.tEntry[q];
+        f -= L.forceI[k];
+        t += L.torqueJ[k];
+    }
+    for (std::size_t k = L.start[i]; k < L.start[i + 1]; ++k)
+    {
+        f += L.forceI[k];
+        t += L.torqueI[k];
+    }
+    for (std::size_t q = L.tSplit[i]; q < L.tStart[i + 1]; ++q)
+    {
+        const std::size_t k = L.tEntry[q];
+        f -= L.forceI[k];
+        t += L.torqueJ[k];
+    }
+}
+
 void System::refreshFrozenContactForces()
 {
     const NeighbourList& L = *list_;
@@ -1034,16 +1177,7 @@ void System::refreshFrozenContactForces()
         }
         Vec3 f = Vec3::Zero();
         Vec3 t = Vec3::Zero();
-        for (std::size_t k = L.start[i]; k < L.start[i + 1]; ++k)
-        {
-            f += L.forceI[k];
-            t += L.torqueI[k];
-        }
-        for (std::size_t q = L.tStart[i]; q < L.tStart[i + 1]; ++q)
-        {
-            f -= L.tForce[q];
-            t += L.tTorque[q];
-        }
+        gatherPairForces(i, f, t);
         p_.contactForce[i] = f;
         p_.force[i] = f;
         p_.torque[i] = t;
@@ -1129,7 +1263,7 @@ void System::compactRemoved()
                 {
                     p_.force[j] += L.forceI[k];
                     p_.contactForce[j] += L.forceI[k];
-                    p_.torque[j] -= L.tTorque[L.tPos[k]];
+                    p_.torque[j] -= L.torqueJ[k];
                 }
             }
         }
@@ -1165,6 +1299,7 @@ void System::compactRemoved()
     {
         compact(h);
     }
+    compact(wallNear_);
     list_->renumber(newIndex, m);
     stats_.neighbourPairs = list_->size();
 }
@@ -1465,7 +1600,8 @@ std::size_t System::memoryBytes() const
     auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
     std::size_t s = b(p_.id) + b(p_.group) + b(p_.radius) + b(p_.mass) + b(p_.invMass)
         + b(p_.invInertia) + b(p_.x) + b(p_.v) + b(p_.omega) + b(p_.force) + b(p_.torque)
-        + b(p_.contactForce) + b(p_.externalForce) + b(xAtBuild_) + b(frozen_);
+        + b(p_.contactForce) + b(p_.externalForce) + b(xAtBuild_) + b(frozen_) + b(wallNear_)
+        + b(accForce_) + b(accTorque_);
     for (const auto& h : wallHistory_)
     {
         s += b(h);
@@ -1691,6 +1827,7 @@ void System::readCheckpoint(const std::string& path)
         throw IoError(path + ": corrupt checkpoint (array sizes or neighbour indices do not fit together)");
     }
     list_->finishRestore();
+    updateWallNear(false);
     stats_.neighbourPairs = list_->size();
     if (sim_.timeStep > 0)
     {

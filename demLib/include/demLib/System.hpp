@@ -167,6 +167,12 @@ private:
     void applyExits();
     void checkState() const;
     void rebuildNeighbours();
+    /// Sum of the pair forces and torques on particle i from the per-entry
+    /// arrays, added to f and t.
+    void gatherPairForces(std::size_t i, Vec3& f, Vec3& t) const;
+    /// The walls each particle can touch before the next rebuild (from
+    /// xAtBuild_); clearFar: clear the wall history of the others.
+    void updateWallNear(bool clearFar);
     void compactRemoved();
 
     SimulationParams sim_;
@@ -184,6 +190,7 @@ private:
     Particles p_;
     std::vector<Vec3> xAtBuild_;
     std::vector<std::vector<ContactHistory>> wallHistory_; ///< [wall][particle]
+    std::vector<std::uint64_t> wallNear_;     ///< per particle: bit w, wall w is evaluated
     std::unique_ptr<NeighbourList> list_;
     std::vector<ExitEvent> exits_;
     std::vector<char> removed_;
@@ -192,6 +199,9 @@ private:
     std::vector<char> wallOnScratch_;
     std::vector<long> newIndexScratch_;       ///< compactRemoved
     std::vector<Vec3> wallPointScratch_;
+    std::vector<Vec3> accForce_;              ///< pair force sums (one thread)
+    std::vector<Vec3> accTorque_;
+    bool accClean_ = false;                   ///< accForce_, accTorque_ all zero
 
     double time_ = 0;
     long step_ = 0;
