@@ -783,26 +783,6 @@ void System::computeForces(double kickHalf, bool advanceHistory)
         L.batches.resize(std::size_t(nThreads_));
     }
 
-    // Pairs in contact are collected in batches and evaluated by the
-    // vectorised kernel (the law of ContactLaw.hpp, same operations).
-    // The arrays are read through local pointers: stores into the batch and
-    // the flags (char) would otherwise make the compiler reload every
-    // vector's data pointer after each store.
-    const Vec3* __restrict X = p_.x.data();
-    const Vec3* __restrict V = p_.v.data();
-    const Vec3* __restrict W = p_.omega.data();
-    const double* __restrict R = p_.radius.data();
-    const double* __restrict IM = p_.invMass.data();
-    const int* __restrict G = p_.group.data();
-    const int* __restrict GM = groupMaterial_.data();
-    const PairConstants* __restrict PC = pairConstants_.data();
-    const std::size_t* __restrict LS = L.start.data();
-    const int* __restrict NB = L.nbr.data();
-    ContactHistory* __restrict H = L.hist.data();
-    char* __restrict TOUCH = L.touching.data();
-    Vec3* __restrict FI = L.forceI.data();
-    Vec3* __restrict TI = L.torqueI.data();
-    Vec3* __restrict TJ = L.torqueJ.data();
     // One thread: the pair forces are summed per particle as they are
     // computed (in the order of the entries); with more, each particle
     // gathers them from the per-entry arrays afterwards in the same order
@@ -817,171 +797,193 @@ void System::computeForces(double kickHalf, bool advanceHistory)
     accClean_ = false;
     Vec3* __restrict AF = accForce_.data();
     Vec3* __restrict AT = accTorque_.data();
-    #pragma omp parallel num_threads(nThreads_)
     {
-        double myWorst = 0;
-        long myEntry = -1;
-        std::size_t myContacts = 0;
-        detail::ContactBatch& B = L.batches[std::size_t(omp_get_thread_num())];
-        int nb = 0;
-        const bool constantTorque = rolling == RollingModel::constantTorque;
-        const auto flush = [&]()
+        // Pairs in contact are collected in batches and evaluated by the
+        // vectorised kernel (the law of ContactLaw.hpp, same operations).
+        // The arrays are read through local pointers: stores into the batch and
+        // the flags (char) would otherwise make the compiler reload every
+        // vector's data pointer after each store.
+        const Vec3* __restrict X = p_.x.data();
+        const Vec3* __restrict V = p_.v.data();
+        const Vec3* __restrict W = p_.omega.data();
+        const double* __restrict R = p_.radius.data();
+        const double* __restrict IM = p_.invMass.data();
+        const int* __restrict G = p_.group.data();
+        const int* __restrict GM = groupMaterial_.data();
+        const PairConstants* __restrict PC = pairConstants_.data();
+        const std::size_t* __restrict LS = L.start.data();
+        const int* __restrict NB = L.nbr.data();
+        ContactHistory* __restrict H = L.hist.data();
+        char* __restrict TOUCH = L.touching.data();
+        Vec3* __restrict FI = L.forceI.data();
+        Vec3* __restrict TI = L.torqueI.data();
+        Vec3* __restrict TJ = L.torqueJ.data();
+        #pragma omp parallel num_threads(nThreads_)
         {
-            detail::contactKernel(B, nb, dt, constantTorque);
-            for (int l = 0; l < nb; ++l)
+            double myWorst = 0;
+            long myEntry = -1;
+            std::size_t myContacts = 0;
+            detail::ContactBatch& B = L.batches[std::size_t(omp_get_thread_num())];
+            int nb = 0;
+            const bool constantTorque = rolling == RollingModel::constantTorque;
+            const auto flush = [&]()
             {
-                const std::size_t k = B.entry[l];
-                ContactHistory& h = H[k];
-                h.tangential = Vec3(B.hx[l], B.hy[l], B.hz[l]);
-                Vec3 m(B.mx[l], B.my[l], B.mz[l]);
-                const double ri = B.ri[l];
-                const double rj = B.rj[l];
-                if (rolling == RollingModel::epsd)
-                {
-                    ContactGeometry g;
-                    g.n = Vec3(B.nx[l], B.ny[l], B.nz[l]);
-                    g.overlap = B.overlap[l];
-                    g.omegaRel = Vec3(B.wix[l] - B.wjx[l], B.wiy[l] - B.wjy[l], B.wiz[l] - B.wjz[l]);
-                    const double invMi = B.invMi[l];
-                    const double invMj = B.invMj[l];
-                    g.iStar = 1.0 / (invMi / (1.4 * ri * ri) + invMj / (1.4 * rj * rj));
-                    PairConstants c;
-                    c.muR = B.muR[l];
-                    c.etaR = PC[B.pair[l]].etaR;
-                    m = epsdRolling(g, c, B.fcn[l], h, dt);
-                }
-                const Vec3 tanTorque(B.ttx[l], B.tty[l], B.ttz[l]);
-                const Vec3 f(B.fx[l], B.fy[l], B.fz[l]);
-                const Vec3 ti = ri * tanTorque + m;
-                const Vec3 tj = rj * tanTorque - m;
-                FI[k] = f;
-                TI[k] = ti;
-                TJ[k] = tj;
-                if (direct)
-                {
-                    const std::size_t i = std::size_t(B.self[l]);
-                    const std::size_t j = std::size_t(B.partner[l]);
-                    AF[i] += f;
-                    AT[i] += ti;
-                    AF[j] -= f;
-                    AT[j] += tj;
-                }
-                if (B.ratio[l] > myWorst)
-                {
-                    myWorst = B.ratio[l];
-                    myEntry = long(k);
-                }
-            }
-            myContacts += std::size_t(nb);
-            nb = 0;
-        };
-        #pragma omp for schedule(dynamic, 256) nowait
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const std::size_t k0 = LS[i];
-            const std::size_t k1 = LS[i + 1];
-            if (k0 == k1)
-            {
-                continue;
-            }
-            const Vec3 xi = X[i];
-            const Vec3 vi = V[i];
-            const Vec3 wi = W[i];
-            const double ri = R[i];
-            const double invMi = IM[i];
-            const std::size_t mati = std::size_t(GM[std::size_t(G[i])]);
-            constexpr std::size_t cap = std::size_t(detail::ContactBatch::capacity);
-            for (std::size_t kb = k0; kb < k1; kb += cap)
-            {
-                const std::size_t ke = std::min(k1, kb + cap);
-                if (std::size_t(nb) + (ke - kb) > cap)
-                {
-                    flush();
-                }
-                // the pairs in contact, appended to the batch without a
-                // branch on contact (it is not predictable)
-                int end = nb;
-                for (std::size_t k = kb; k < ke; ++k)
-                {
-                    const std::size_t j = std::size_t(NB[k]);
-                    const Vec3 d = X[j] - xi;
-                    const double rj = R[j];
-                    const double rs = ri + rj;
-                    const double dist2 = d.squaredNorm();
-                    const bool touch = dist2 < rs * rs;
-                    if (!touch & (TOUCH[k] != 0))
-                    {
-                        // separation: written once (most pairs of the list never touch)
-                        H[k] = ContactHistory();
-                        FI[k].setZero();
-                        TI[k].setZero();
-                        TJ[k].setZero();
-                    }
-                    TOUCH[k] = touch ? 1 : 0;
-                    B.entry[end] = k;
-                    B.self[end] = int(i);
-                    B.partner[end] = int(j);
-                    B.dx[end] = d.x();
-                    B.dy[end] = d.y();
-                    B.dz[end] = d.z();
-                    B.dist2[end] = dist2;
-                    B.rj[end] = rj;
-                    end += touch ? 1 : 0;
-                }
-                for (int l = nb; l < end; ++l)
+                detail::contactKernel(B, nb, dt, constantTorque);
+                for (int l = 0; l < nb; ++l)
                 {
                     const std::size_t k = B.entry[l];
-                    const std::size_t j = std::size_t(B.partner[l]);
-                    const std::size_t pc = mati * nm + std::size_t(GM[std::size_t(G[j])]);
-                    const Vec3 vj = V[j];
-                    const Vec3 wj = W[j];
-                    const Vec3 ht = H[k].tangential;
-                    B.ri[l] = ri;
-                    B.invMi[l] = invMi;
-                    B.invMj[l] = IM[j];
-                    B.vx[l] = vi.x() - vj.x();
-                    B.vy[l] = vi.y() - vj.y();
-                    B.vz[l] = vi.z() - vj.z();
-                    B.wix[l] = wi.x();
-                    B.wiy[l] = wi.y();
-                    B.wiz[l] = wi.z();
-                    B.wjx[l] = wj.x();
-                    B.wjy[l] = wj.y();
-                    B.wjz[l] = wj.z();
-                    if (B.pair[l] != pc)
+                    ContactHistory& h = H[k];
+                    h.tangential = Vec3(B.hx[l], B.hy[l], B.hz[l]);
+                    Vec3 m(B.mx[l], B.my[l], B.mz[l]);
+                    const double ri = B.ri[l];
+                    const double rj = B.rj[l];
+                    if (rolling == RollingModel::epsd)
                     {
-                        // the lane keeps the constants of its last pair type
-                        const PairConstants& c = PC[pc];
-                        B.pair[l] = pc;
-                        B.eStar[l] = c.eStar;
-                        B.muS[l] = c.muS;
-                        B.muR[l] = c.muR;
-                        B.cn[l] = c.cn;
-                        B.ct[l] = c.ct;
-                        B.tangentialRatio[l] = c.tangentialRatio;
+                        ContactGeometry g;
+                        g.n = Vec3(B.nx[l], B.ny[l], B.nz[l]);
+                        g.overlap = B.overlap[l];
+                        g.omegaRel = Vec3(B.wix[l] - B.wjx[l], B.wiy[l] - B.wjy[l], B.wiz[l] - B.wjz[l]);
+                        const double invMi = B.invMi[l];
+                        const double invMj = B.invMj[l];
+                        g.iStar = 1.0 / (invMi / (1.4 * ri * ri) + invMj / (1.4 * rj * rj));
+                        PairConstants c;
+                        c.muR = B.muR[l];
+                        c.etaR = PC[B.pair[l]].etaR;
+                        m = epsdRolling(g, c, B.fcn[l], h, dt);
                     }
-                    B.hx[l] = ht.x();
-                    B.hy[l] = ht.y();
-                    B.hz[l] = ht.z();
+                    const Vec3 tanTorque(B.ttx[l], B.tty[l], B.ttz[l]);
+                    const Vec3 f(B.fx[l], B.fy[l], B.fz[l]);
+                    const Vec3 ti = ri * tanTorque + m;
+                    const Vec3 tj = rj * tanTorque - m;
+                    FI[k] = f;
+                    TI[k] = ti;
+                    TJ[k] = tj;
+                    if (direct)
+                    {
+                        const std::size_t i = std::size_t(B.self[l]);
+                        const std::size_t j = std::size_t(B.partner[l]);
+                        AF[i] += f;
+                        AT[i] += ti;
+                        AF[j] -= f;
+                        AT[j] += tj;
+                    }
+                    if (B.ratio[l] > myWorst)
+                    {
+                        myWorst = B.ratio[l];
+                        myEntry = long(k);
+                    }
                 }
-                nb = end;
-                if (nb == int(cap))
+                myContacts += std::size_t(nb);
+                nb = 0;
+            };
+            #pragma omp for schedule(dynamic, 256) nowait
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const std::size_t k0 = LS[i];
+                const std::size_t k1 = LS[i + 1];
+                if (k0 == k1)
                 {
-                    flush();
+                    continue;
+                }
+                const Vec3 xi = X[i];
+                const Vec3 vi = V[i];
+                const Vec3 wi = W[i];
+                const double ri = R[i];
+                const double invMi = IM[i];
+                const std::size_t mati = std::size_t(GM[std::size_t(G[i])]);
+                constexpr std::size_t cap = std::size_t(detail::ContactBatch::capacity);
+                for (std::size_t kb = k0; kb < k1; kb += cap)
+                {
+                    const std::size_t ke = std::min(k1, kb + cap);
+                    if (std::size_t(nb) + (ke - kb) > cap)
+                    {
+                        flush();
+                    }
+                    // the pairs in contact, appended to the batch without a
+                    // branch on contact (it is not predictable)
+                    int end = nb;
+                    for (std::size_t k = kb; k < ke; ++k)
+                    {
+                        const std::size_t j = std::size_t(NB[k]);
+                        const Vec3 d = X[j] - xi;
+                        const double rj = R[j];
+                        const double rs = ri + rj;
+                        const double dist2 = d.squaredNorm();
+                        const bool touch = dist2 < rs * rs;
+                        if (!touch & (TOUCH[k] != 0))
+                        {
+                            // separation: written once (most pairs of the list never touch)
+                            H[k] = ContactHistory();
+                            FI[k].setZero();
+                            TI[k].setZero();
+                            TJ[k].setZero();
+                        }
+                        TOUCH[k] = touch ? 1 : 0;
+                        B.entry[end] = k;
+                        B.self[end] = int(i);
+                        B.partner[end] = int(j);
+                        B.dx[end] = d.x();
+                        B.dy[end] = d.y();
+                        B.dz[end] = d.z();
+                        B.dist2[end] = dist2;
+                        B.rj[end] = rj;
+                        end += touch ? 1 : 0;
+                    }
+                    for (int l = nb; l < end; ++l)
+                    {
+                        const std::size_t k = B.entry[l];
+                        const std::size_t j = std::size_t(B.partner[l]);
+                        const std::size_t pc = mati * nm + std::size_t(GM[std::size_t(G[j])]);
+                        const Vec3 vj = V[j];
+                        const Vec3 wj = W[j];
+                        const Vec3 ht = H[k].tangential;
+                        B.ri[l] = ri;
+                        B.invMi[l] = invMi;
+                        B.invMj[l] = IM[j];
+                        B.vx[l] = vi.x() - vj.x();
+                        B.vy[l] = vi.y() - vj.y();
+                        B.vz[l] = vi.z() - vj.z();
+                        B.wix[l] = wi.x();
+                        B.wiy[l] = wi.y();
+                        B.wiz[l] = wi.z();
+                        B.wjx[l] = wj.x();
+                        B.wjy[l] = wj.y();
+                        B.wjz[l] = wj.z();
+                        if (B.pair[l] != pc)
+                        {
+                            // the lane keeps the constants of its last pair type
+                            const PairConstants& c = PC[pc];
+                            B.pair[l] = pc;
+                            B.eStar[l] = c.eStar;
+                            B.muS[l] = c.muS;
+                            B.muR[l] = c.muR;
+                            B.cn[l] = c.cn;
+                            B.ct[l] = c.ct;
+                            B.tangentialRatio[l] = c.tangentialRatio;
+                        }
+                        B.hx[l] = ht.x();
+                        B.hy[l] = ht.y();
+                        B.hz[l] = ht.z();
+                    }
+                    nb = end;
+                    if (nb == int(cap))
+                    {
+                        flush();
+                    }
                 }
             }
-        }
-        if (nb > 0)
-        {
-            flush();
-        }
-        #pragma omp critical
-        {
-            contacts += myContacts;
-            if (myWorst > worstRatio || (myWorst == worstRatio && myEntry >= 0 && myEntry < worstEntry))
+            if (nb > 0)
             {
-                worstRatio = myWorst;
-                worstEntry = myEntry;
+                flush();
+            }
+            #pragma omp critical
+            {
+                contacts += myContacts;
+                if (myWorst > worstRatio || (myWorst == worstRatio && myEntry >= 0 && myEntry < worstEntry))
+                {
+                    worstRatio = myWorst;
+                    worstEntry = myEntry;
+                }
             }
         }
     }
@@ -1003,6 +1005,18 @@ void System::computeForces(double kickHalf, bool advanceHistory)
     std::size_t wallContacts = 0;
     double worstWallRatio = 0;
     long worstWallParticle = -1;
+    Vec3* __restrict PV = p_.v.data();
+    Vec3* __restrict PW = p_.omega.data();
+    Vec3* __restrict PF = p_.force.data();
+    Vec3* __restrict PT = p_.torque.data();
+    Vec3* __restrict CF = p_.contactForce.data();
+    const Vec3* __restrict EF = p_.externalForce.data();
+    const double* __restrict PM = p_.mass.data();
+    const double* __restrict PIM = p_.invMass.data();
+    const double* __restrict PII = p_.invInertia.data();
+    const char* __restrict FZ = frozen_.data();
+    const std::uint64_t* __restrict WN = wallNear_.data();
+    const int* __restrict PG = p_.group.data();
     #pragma omp parallel num_threads(nThreads_)
     {
         double myWorst = 0;
@@ -1021,7 +1035,7 @@ void System::computeForces(double kickHalf, bool advanceHistory)
                 AT[i].setZero();
             }
             // frozen particles need no force (refreshFrozenContactForces)
-            if (frozen_[i])
+            if (FZ[i])
             {
                 continue;
             }
@@ -1029,11 +1043,12 @@ void System::computeForces(double kickHalf, bool advanceHistory)
             {
                 gatherPairForces(i, f, t);
             }
-            const int gi = p_.group[i];
+            const int gi = PG[i];
+            const std::uint64_t near = WN[i];
+            if (near != 0 || nw > 64)
             {
                 const double ri = p_.radius[i];
                 const std::size_t mati = std::size_t(groupMaterial_[std::size_t(gi)]);
-                const std::uint64_t near = wallNear_[i];
                 for (std::size_t w = 0; w < nw; ++w)
                 {
                     if (w < 64 && ((near >> w) & 1) == 0)
@@ -1057,10 +1072,10 @@ void System::computeForces(double kickHalf, bool advanceHistory)
                     g.n = wc.n;
                     g.overlap = wc.overlap;
                     g.rStar = ri;
-                    g.mStar = p_.mass[i];
-                    g.vRel = p_.v[i] + (ri * p_.omega[i]).cross(g.n) - walls_[w].velocity;
-                    g.omegaRel = p_.omega[i];
-                    g.iStar = 1.4 * p_.mass[i] * ri * ri;
+                    g.mStar = PM[i];
+                    g.vRel = PV[i] + (ri * PW[i]).cross(g.n) - walls_[w].velocity;
+                    g.omegaRel = PW[i];
+                    g.iStar = 1.4 * PM[i] * ri * ri;
                     const PairConstants& c = pairConstants_[mati * nm + std::size_t(wallMaterial_[w])];
                     const ContactResult res = contactForce(g, c, h, dt);
                     Vec3 m = Vec3::Zero();
@@ -1082,16 +1097,16 @@ void System::computeForces(double kickHalf, bool advanceHistory)
                     }
                 }
             }
-            p_.contactForce[i] = f;
+            CF[i] = f;
             const GroupParams& grp = groups_[std::size_t(gi)];
-            const double mi = p_.mass[i];
+            const double mi = PM[i];
             const Vec3 fTotal = f + mi * gravity + grp.bodyForce - grp.weightFraction * mi * gravity
-                              + p_.externalForce[i];
-            p_.force[i] = fTotal;
-            p_.torque[i] = t;
+                              + EF[i];
+            PF[i] = fTotal;
+            PT[i] = t;
             // second half kick of velocity Verlet (0 when only forces are wanted)
-            p_.v[i] += (kickHalf * p_.invMass[i]) * fTotal;
-            p_.omega[i] += (kickHalf * p_.invInertia[i]) * t;
+            PV[i] += (kickHalf * PIM[i]) * fTotal;
+            PW[i] += (kickHalf * PII[i]) * t;
         }
         #pragma omp critical
         {
@@ -1360,29 +1375,44 @@ void System::step(long n)
         int bad = 0;
         int need = 0;
         int leaving = 0;
+        Vec3* __restrict X = p_.x.data();
+        Vec3* __restrict V = p_.v.data();
+        Vec3* __restrict W = p_.omega.data();
+        const Vec3* __restrict F = p_.force.data();
+        const Vec3* __restrict T = p_.torque.data();
+        const Vec3* __restrict XB = xAtBuild_.data();
+        const double* __restrict IM = p_.invMass.data();
+        const double* __restrict II = p_.invInertia.data();
+        const char* __restrict FZ = frozen_.data();
+        const int* __restrict G = p_.group.data();
+        const char* __restrict EG = exitGroup_.data();
+        const bool exits = exit_.enabled;
+        const Vec3 exitPoint = exit_.point;
+        const Vec3 exitNormal = exit_.normal;
         #pragma omp parallel for num_threads(nThreads_) schedule(static) \
             reduction(|| : bad, need, leaving)
         for (std::size_t i = 0; i < np; ++i)
         {
-            if (frozen_[i])
+            if (FZ[i])
             {
                 continue;
             }
-            p_.v[i] += (half * p_.invMass[i]) * p_.force[i];
-            p_.omega[i] += (half * p_.invInertia[i]) * p_.torque[i];
-            const Vec3 x = p_.x[i] + dt * p_.v[i];
-            p_.x[i] = x;
-            if (!x.allFinite() || !p_.v[i].allFinite() || !p_.omega[i].allFinite()
+            const Vec3 v = V[i] + (half * IM[i]) * F[i];
+            const Vec3 w = W[i] + (half * II[i]) * T[i];
+            V[i] = v;
+            W[i] = w;
+            const Vec3 x = X[i] + dt * v;
+            X[i] = x;
+            if (!x.allFinite() || !v.allFinite() || !w.allFinite()
                 || (x.array() < lo.array()).any() || (x.array() > hi.array()).any())
             {
                 bad = 1;
             }
-            if ((x - xAtBuild_[i]).squaredNorm() > lim2)
+            if ((x - XB[i]).squaredNorm() > lim2)
             {
                 need = 1;
             }
-            if (exit_.enabled && exitGroup_[std::size_t(p_.group[i])]
-                && (x - exit_.point).dot(exit_.normal) < 0)
+            if (exits && EG[std::size_t(G[i])] && (x - exitPoint).dot(exitNormal) < 0)
             {
                 leaving = 1;
             }
