@@ -17,6 +17,128 @@ namespace detail
 #define DEMLIB_KERNEL_CLONES
 #endif
 
+/// The law of one contact (lane l of batch b) from its geometry: unit
+/// normal n (from i to the partner), overlap, effective radius and mass,
+/// velocity of the contact point of i relative to the partner's (vr) and
+/// relative spin (o). Writes the tangential history, the force on i, n x Ft,
+/// the constant-torque rolling torque and |Fcn| of lane l.
+template<class Batch>
+[[gnu::always_inline]] inline void contactLaw(Batch& b, int l, double dt, bool constantTorque,
+    double nx, double ny, double nz, double overlap, double rStar, double mStar,
+    double vrx, double vry, double vrz, double ox, double oy, double oz)
+{
+    // normal
+    const double eStar = b.eStar[l];
+    const double a = std::sqrt(rStar * overlap);
+    const double fcn = (4.0 / 3.0) * eStar * a * overlap;
+    const double vn = vrx * nx + vry * ny + vrz * nz;
+    const double fdn = b.cn[l] * std::sqrt(6.0 * mStar * eStar * a) * vn;
+    double fn = fcn + fdn;
+    fn = fn < 0.0 ? 0.0 : fn; // select
+
+    // tangential history turned into the tangent plane
+    const double vtx = vrx - vn * nx;
+    const double vty = vry - vn * ny;
+    const double vtz = vrz - vn * nz;
+    const double hx = b.hx[l];
+    const double hy = b.hy[l];
+    const double hz = b.hz[l];
+    const double hn = hx * nx + hy * ny + hz * nz;
+    const double px = hx - hn * nx;
+    const double py = hy - hn * ny;
+    const double pz = hz - hn * nz;
+    const double plen2 = px * px + py * py + pz * pz;
+    const double eps = hn * hn / (plen2 == 0.0 ? 1.0 : plen2);
+    const double series = 1.0 + eps * (0.5 - 0.125 * eps);
+    const double root = std::sqrt(1.0 + eps);
+    const double scale = eps < 1e-4 ? series : root;
+    const bool keep = hn == 0.0;
+    const bool zero = plen2 == 0.0;
+    const double psx = px * scale;
+    const double psy = py * scale;
+    const double psz = pz * scale;
+    const double rx = keep ? hx : (zero ? 0.0 : psx);
+    const double ry = keep ? hy : (zero ? 0.0 : psy);
+    const double rz = keep ? hz : (zero ? 0.0 : psz);
+    double dtx = rx + vtx * dt;
+    double dty = ry + vty * dt;
+    double dtz = rz + vtz * dt;
+
+    // Mindlin-type spring with Coulomb limit
+    const double muS = b.muS[l];
+    const double dtMax = muS * b.tangentialRatio[l] * overlap;
+    const double dtLen2 = dtx * dtx + dty * dty + dtz * dtz;
+    const double fLimit = muS * fcn;
+    const bool active = (dtLen2 > 0.0) & (dtMax > 0.0);
+    const double dtLen = std::sqrt(dtLen2);
+    const double invLen = 1.0 / (active ? dtLen : 1.0);
+    const bool sliding = dtLen >= dtMax;
+    // sliding
+    const double slideScale = -fLimit * invLen;
+    const double keepScale = dtMax * invLen;
+    // sticking
+    const double invMax = 1.0 / (active ? dtMax : 1.0);
+    const double s = 1.0 - dtLen * invMax;
+    const double sqrtS = std::sqrt((sliding | !active) ? 1.0 : s);
+    const double fct = fLimit * (1.0 - s * sqrtS);
+    const double cdt = b.ct[l] * std::sqrt(6.0 * muS * mStar * fcn * sqrtS * invMax);
+    const double stickScale = -fct * invLen;
+    double sx = stickScale * dtx - cdt * vtx;
+    double sy = stickScale * dty - cdt * vty;
+    double sz = stickScale * dtz - cdt * vtz;
+    const double ftLen2 = sx * sx + sy * sy + sz * sz;
+    const bool clip = ftLen2 > fLimit * fLimit;
+    const double clipScale = fLimit / std::sqrt(clip ? ftLen2 : 1.0);
+    const double cx2 = sx * clipScale;
+    const double cy2 = sy * clipScale;
+    const double cz2 = sz * clipScale;
+    sx = clip ? cx2 : sx;
+    sy = clip ? cy2 : sy;
+    sz = clip ? cz2 : sz;
+    const double slx = slideScale * dtx;
+    const double sly = slideScale * dty;
+    const double slz = slideScale * dtz;
+    const double ftx = active ? (sliding ? slx : sx) : 0.0;
+    const double fty = active ? (sliding ? sly : sy) : 0.0;
+    const double ftz = active ? (sliding ? slz : sz) : 0.0;
+    const bool slid = active & sliding;
+    const bool cleared = !active & (dtMax <= 0.0);
+    const double kx = dtx * keepScale;
+    const double ky = dty * keepScale;
+    const double kz = dtz * keepScale;
+    dtx = cleared ? 0.0 : (slid ? kx : dtx);
+    dty = cleared ? 0.0 : (slid ? ky : dty);
+    dtz = cleared ? 0.0 : (slid ? kz : dtz);
+    b.hx[l] = dtx;
+    b.hy[l] = dty;
+    b.hz[l] = dtz;
+
+    b.fx[l] = -fn * nx + ftx;
+    b.fy[l] = -fn * ny + fty;
+    b.fz[l] = -fn * nz + ftz;
+    b.ttx[l] = ny * ftz - nz * fty;
+    b.tty[l] = nz * ftx - nx * ftz;
+    b.ttz[l] = nx * fty - ny * ftx;
+
+    // constant directional rolling torque
+    const double on = ox * nx + oy * ny + oz * nz;
+    const double wrx = ox - on * nx;
+    const double wry = oy - on * ny;
+    const double wrz = oz - on * nz;
+    const double len = std::sqrt(wrx * wrx + wry * wry + wrz * wrz);
+    const double muR = b.muR[l];
+    const bool rolls = constantTorque & (len != 0.0) & (muR != 0.0);
+    const double mScale = -muR * fcn / (rolls ? len : 1.0);
+    const double rmx = mScale * wrx;
+    const double rmy = mScale * wry;
+    const double rmz = mScale * wrz;
+    b.mx[l] = rolls ? rmx : 0.0;
+    b.my[l] = rolls ? rmy : 0.0;
+    b.mz[l] = rolls ? rmz : 0.0;
+
+    b.fcn[l] = fcn;
+}
+
 // The operations below are those of contactForce, rotateIntoTangentPlane and
 // constantTorqueRolling (ContactLaw.hpp), written per component in the order
 // Eigen evaluates them ((x + y) + z for dot products and squared norms).
@@ -55,124 +177,47 @@ void contactKernel(ContactBatch& b, int count, double dt, bool constantTorque)
         const double vry = b.vy[l] + (cz * nx - cx * nz);
         const double vrz = b.vz[l] + (cx * ny - cy * nx);
 
-        // normal
-        const double eStar = b.eStar[l];
-        const double a = std::sqrt(rStar * overlap);
-        const double fcn = (4.0 / 3.0) * eStar * a * overlap;
-        const double vn = vrx * nx + vry * ny + vrz * nz;
-        const double fdn = b.cn[l] * std::sqrt(6.0 * mStar * eStar * a) * vn;
-        double fn = fcn + fdn;
-        fn = fn < 0.0 ? 0.0 : fn; // select
-
-        // tangential history turned into the tangent plane
-        const double vtx = vrx - vn * nx;
-        const double vty = vry - vn * ny;
-        const double vtz = vrz - vn * nz;
-        const double hx = b.hx[l];
-        const double hy = b.hy[l];
-        const double hz = b.hz[l];
-        const double hn = hx * nx + hy * ny + hz * nz;
-        const double px = hx - hn * nx;
-        const double py = hy - hn * ny;
-        const double pz = hz - hn * nz;
-        const double plen2 = px * px + py * py + pz * pz;
-        const double eps = hn * hn / (plen2 == 0.0 ? 1.0 : plen2);
-        const double series = 1.0 + eps * (0.5 - 0.125 * eps);
-        const double root = std::sqrt(1.0 + eps);
-        const double scale = eps < 1e-4 ? series : root;
-        const bool keep = hn == 0.0;
-        const bool zero = plen2 == 0.0;
-        const double psx = px * scale;
-        const double psy = py * scale;
-        const double psz = pz * scale;
-        const double rx = keep ? hx : (zero ? 0.0 : psx);
-        const double ry = keep ? hy : (zero ? 0.0 : psy);
-        const double rz = keep ? hz : (zero ? 0.0 : psz);
-        double dtx = rx + vtx * dt;
-        double dty = ry + vty * dt;
-        double dtz = rz + vtz * dt;
-
-        // Mindlin-type spring with Coulomb limit
-        const double muS = b.muS[l];
-        const double dtMax = muS * b.tangentialRatio[l] * overlap;
-        const double dtLen2 = dtx * dtx + dty * dty + dtz * dtz;
-        const double fLimit = muS * fcn;
-        const bool active = (dtLen2 > 0.0) & (dtMax > 0.0);
-        const double dtLen = std::sqrt(dtLen2);
-        const double invLen = 1.0 / (active ? dtLen : 1.0);
-        const bool sliding = dtLen >= dtMax;
-        // sliding
-        const double slideScale = -fLimit * invLen;
-        const double keepScale = dtMax * invLen;
-        // sticking
-        const double invMax = 1.0 / (active ? dtMax : 1.0);
-        const double s = 1.0 - dtLen * invMax;
-        const double sqrtS = std::sqrt((sliding | !active) ? 1.0 : s);
-        const double fct = fLimit * (1.0 - s * sqrtS);
-        const double cdt = b.ct[l] * std::sqrt(6.0 * muS * mStar * fcn * sqrtS * invMax);
-        const double stickScale = -fct * invLen;
-        double sx = stickScale * dtx - cdt * vtx;
-        double sy = stickScale * dty - cdt * vty;
-        double sz = stickScale * dtz - cdt * vtz;
-        const double ftLen2 = sx * sx + sy * sy + sz * sz;
-        const bool clip = ftLen2 > fLimit * fLimit;
-        const double clipScale = fLimit / std::sqrt(clip ? ftLen2 : 1.0);
-        const double cx2 = sx * clipScale;
-        const double cy2 = sy * clipScale;
-        const double cz2 = sz * clipScale;
-        sx = clip ? cx2 : sx;
-        sy = clip ? cy2 : sy;
-        sz = clip ? cz2 : sz;
-        const double slx = slideScale * dtx;
-        const double sly = slideScale * dty;
-        const double slz = slideScale * dtz;
-        const double ftx = active ? (sliding ? slx : sx) : 0.0;
-        const double fty = active ? (sliding ? sly : sy) : 0.0;
-        const double ftz = active ? (sliding ? slz : sz) : 0.0;
-        const bool slid = active & sliding;
-        const bool cleared = !active & (dtMax <= 0.0);
-        const double kx = dtx * keepScale;
-        const double ky = dty * keepScale;
-        const double kz = dtz * keepScale;
-        dtx = cleared ? 0.0 : (slid ? kx : dtx);
-        dty = cleared ? 0.0 : (slid ? ky : dty);
-        dtz = cleared ? 0.0 : (slid ? kz : dtz);
-        b.hx[l] = dtx;
-        b.hy[l] = dty;
-        b.hz[l] = dtz;
-
-        b.fx[l] = -fn * nx + ftx;
-        b.fy[l] = -fn * ny + fty;
-        b.fz[l] = -fn * nz + ftz;
-        b.ttx[l] = ny * ftz - nz * fty;
-        b.tty[l] = nz * ftx - nx * ftz;
-        b.ttz[l] = nx * fty - ny * ftx;
-
-        // constant directional rolling torque
         const double ox = b.wix[l] - b.wjx[l];
         const double oy = b.wiy[l] - b.wjy[l];
         const double oz = b.wiz[l] - b.wjz[l];
-        const double on = ox * nx + oy * ny + oz * nz;
-        const double wrx = ox - on * nx;
-        const double wry = oy - on * ny;
-        const double wrz = oz - on * nz;
-        const double len = std::sqrt(wrx * wrx + wry * wry + wrz * wrz);
-        const double muR = b.muR[l];
-        const bool rolls = constantTorque & (len != 0.0) & (muR != 0.0);
-        const double mScale = -muR * fcn / (rolls ? len : 1.0);
-        const double rmx = mScale * wrx;
-        const double rmy = mScale * wry;
-        const double rmz = mScale * wrz;
-        b.mx[l] = rolls ? rmx : 0.0;
-        b.my[l] = rolls ? rmy : 0.0;
-        b.mz[l] = rolls ? rmz : 0.0;
-
+        contactLaw(b, l, dt, constantTorque, nx, ny, nz, overlap, rStar, mStar, vrx, vry, vrz, ox, oy, oz);
         b.nx[l] = nx;
         b.ny[l] = ny;
         b.nz[l] = nz;
         b.overlap[l] = overlap;
-        b.fcn[l] = fcn;
         b.ratio[l] = overlap / (ri < rj ? ri : rj);
+    }
+#ifdef DEMLIB_HAVE_MXCSR
+    _mm_setcsr(callerCsr);
+#endif
+}
+
+
+// A sphere on a wall: the operations of the particle-wall branch of
+// System::computeForces (contactForce with R* = r, m* = m, the contact
+// point's velocity v + (r omega) x n - v_wall, relative spin omega).
+DEMLIB_KERNEL_CLONES
+void wallContactKernel(WallBatch& b, int count, double dt, bool constantTorque)
+{
+#ifdef DEMLIB_HAVE_MXCSR
+    const unsigned int callerCsr = _mm_getcsr();
+    _mm_setcsr(callerCsr | 0x1F80u);
+#endif
+    #pragma omp simd
+    for (int l = 0; l < count; ++l)
+    {
+        const double nx = b.nx[l];
+        const double ny = b.ny[l];
+        const double nz = b.nz[l];
+        const double r = b.r[l];
+        const double cx = r * b.wx[l];
+        const double cy = r * b.wy[l];
+        const double cz = r * b.wz[l];
+        const double vrx = (b.vx[l] + (cy * nz - cz * ny)) - b.vwx[l];
+        const double vry = (b.vy[l] + (cz * nx - cx * nz)) - b.vwy[l];
+        const double vrz = (b.vz[l] + (cx * ny - cy * nx)) - b.vwz[l];
+        contactLaw(b, l, dt, constantTorque, nx, ny, nz, b.overlap[l], r, b.mass[l], vrx, vry, vrz,
+                   b.wx[l], b.wy[l], b.wz[l]);
     }
 #ifdef DEMLIB_HAVE_MXCSR
     _mm_setcsr(callerCsr);

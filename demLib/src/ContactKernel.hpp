@@ -52,6 +52,44 @@ struct ContactBatch
     alignas(64) double ratio[capacity];                             ///< overlap / min(ri, rj)
 };
 
+/// Sphere-wall contacts, geometry given (n from the particle to the wall).
+struct WallBatch
+{
+    static constexpr int capacity = 64;
+
+    // bookkeeping (not used by the kernel)
+    std::size_t particle[capacity];
+    std::size_t wall[capacity];
+    std::size_t pair[capacity];
+
+    WallBatch()
+    {
+        for (auto& p : pair)
+        {
+            p = ~std::size_t(0);
+        }
+    }
+
+    // inputs
+    alignas(64) double nx[capacity], ny[capacity], nz[capacity], overlap[capacity];
+    alignas(64) double r[capacity], mass[capacity];
+    alignas(64) double vx[capacity], vy[capacity], vz[capacity];    ///< particle velocity
+    alignas(64) double vwx[capacity], vwy[capacity], vwz[capacity]; ///< wall velocity
+    alignas(64) double wx[capacity], wy[capacity], wz[capacity];    ///< particle spin
+    alignas(64) double eStar[capacity], muS[capacity], muR[capacity], cn[capacity], ct[capacity],
+        tangentialRatio[capacity];
+    alignas(64) double hx[capacity], hy[capacity], hz[capacity];
+
+    // outputs
+    alignas(64) double fx[capacity], fy[capacity], fz[capacity];
+    alignas(64) double ttx[capacity], tty[capacity], ttz[capacity];
+    alignas(64) double mx[capacity], my[capacity], mz[capacity];
+    alignas(64) double fcn[capacity];
+};
+
+/// The law for lanes [0, count) of a wall batch (as contactKernel).
+void wallContactKernel(WallBatch& b, int count, double dt, bool constantTorque);
+
 /// Evaluate lanes [0, count) of b with time step dt (0: no spring loading);
 /// constantTorque: also the constant-torque rolling resistance (else m = 0).
 void contactKernel(ContactBatch& b, int count, double dt, bool constantTorque);

@@ -211,6 +211,21 @@ constexpr char checkpointMagic[8] = {'D', 'E', 'M', 'L', 'I', 'B', 'C', '4'};
 
 } // namespace
 
+struct System::WallWork
+{
+    detail::WallBatch batch;
+    std::vector<std::size_t> particle;
+    std::vector<Vec3> force;
+    std::vector<Vec3> torque;
+
+    void clear()
+    {
+        particle.clear();
+        force.clear();
+        torque.clear();
+    }
+};
+
 System::System(SimulationParams sim, std::vector<MaterialParams> materials,
                std::vector<GroupParams> groups, std::vector<WallParams> walls,
                ExitParams exit)
@@ -989,8 +1004,10 @@ void System::computeForces(double kickHalf, bool advanceHistory)
     }
     stats_.activeContacts = contacts;
 
-    // Gather per particle (deterministic order whatever the thread count),
-    // walls, gravity and body forces.
+    // Walls, then the sums per particle (pairs, walls in their order,
+    // gravity, body and external forces) and the closing kick. The wall
+    // contacts of a thread's particles are collected in batches for the
+    // vectorised law and their results kept in the order (particle, wall).
     const std::size_t nw = walls_.size();
     std::vector<char>& wallOn = wallOnScratch_;
     wallOn.assign(nw, 0);
@@ -1001,6 +1018,10 @@ void System::computeForces(double kickHalf, bool advanceHistory)
         wallOn[w] = wallActive(w) ? 1 : 0;
         wallPts[w] = wallPoint(w);
     }
+    if (wallWork_.size() < std::size_t(nThreads_))
+    {
+        wallWork_.resize(std::size_t(nThreads_));
+    }
     const Vec3 gravity = sim_.gravity;
     std::size_t wallContacts = 0;
     double worstWallRatio = 0;
@@ -1010,18 +1031,135 @@ void System::computeForces(double kickHalf, bool advanceHistory)
     Vec3* __restrict PF = p_.force.data();
     Vec3* __restrict PT = p_.torque.data();
     Vec3* __restrict CF = p_.contactForce.data();
+    const Vec3* __restrict PX = p_.x.data();
     const Vec3* __restrict EF = p_.externalForce.data();
+    const double* __restrict PR = p_.radius.data();
     const double* __restrict PM = p_.mass.data();
     const double* __restrict PIM = p_.invMass.data();
     const double* __restrict PII = p_.invInertia.data();
     const char* __restrict FZ = frozen_.data();
     const std::uint64_t* __restrict WN = wallNear_.data();
     const int* __restrict PG = p_.group.data();
+    const int* __restrict GM = groupMaterial_.data();
+    const PairConstants* __restrict PC = pairConstants_.data();
     #pragma omp parallel num_threads(nThreads_)
     {
         double myWorst = 0;
         long myParticle = -1;
-        #pragma omp for schedule(static) reduction(+ : wallContacts)
+        WallWork& work = wallWork_[std::size_t(omp_get_thread_num())];
+        work.clear();
+        detail::WallBatch& B = work.batch;
+        int nb = 0;
+        const bool constantTorque = rolling == RollingModel::constantTorque;
+        const auto flush = [&]()
+        {
+            detail::wallContactKernel(B, nb, dt, constantTorque);
+            for (int l = 0; l < nb; ++l)
+            {
+                const std::size_t i = B.particle[l];
+                const std::size_t w = B.wall[l];
+                ContactHistory& h = wallHistory_[w][i];
+                h.tangential = Vec3(B.hx[l], B.hy[l], B.hz[l]);
+                Vec3 m(B.mx[l], B.my[l], B.mz[l]);
+                const double ri = B.r[l];
+                if (rolling == RollingModel::epsd)
+                {
+                    ContactGeometry g;
+                    g.n = Vec3(B.nx[l], B.ny[l], B.nz[l]);
+                    g.overlap = B.overlap[l];
+                    g.omegaRel = Vec3(B.wx[l], B.wy[l], B.wz[l]);
+                    g.iStar = 1.4 * B.mass[l] * ri * ri;
+                    m = epsdRolling(g, PC[B.pair[l]], B.fcn[l], h, dt);
+                }
+                work.particle.push_back(i);
+                work.force.push_back(Vec3(B.fx[l], B.fy[l], B.fz[l]));
+                work.torque.push_back(ri * Vec3(B.ttx[l], B.tty[l], B.ttz[l]) + m);
+                const double ratio = B.overlap[l] / ri;
+                if (ratio > myWorst)
+                {
+                    myWorst = ratio;
+                    myParticle = long(i);
+                }
+            }
+            nb = 0;
+        };
+        #pragma omp for schedule(static) reduction(+ : wallContacts) nowait
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const std::uint64_t near = WN[i];
+            if (FZ[i] || (near == 0 && nw <= 64))
+            {
+                continue;
+            }
+            const int gi = PG[i];
+            const double ri = PR[i];
+            const std::size_t mati = std::size_t(GM[std::size_t(gi)]);
+            for (std::size_t w = 0; w < nw; ++w)
+            {
+                if (w < 64 && ((near >> w) & 1) == 0)
+                {
+                    continue;
+                }
+                ContactHistory& h = wallHistory_[w][i];
+                WallContact wc;
+                if (!wallOn[w] || !wallActsOn_[w][std::size_t(gi)]
+                    || !wallContact(walls_[w], wallPts[w], PX[i], ri, wc))
+                {
+                    if (h.tangential.x() != 0 || h.tangential.y() != 0 || h.tangential.z() != 0
+                        || h.rolling.x() != 0 || h.rolling.y() != 0 || h.rolling.z() != 0)
+                    {
+                        h = ContactHistory();
+                    }
+                    continue;
+                }
+                ++wallContacts;
+                const std::size_t pc = mati * nm + std::size_t(wallMaterial_[w]);
+                B.particle[nb] = i;
+                B.wall[nb] = w;
+                B.nx[nb] = wc.n.x();
+                B.ny[nb] = wc.n.y();
+                B.nz[nb] = wc.n.z();
+                B.overlap[nb] = wc.overlap;
+                B.r[nb] = ri;
+                B.mass[nb] = PM[i];
+                B.vx[nb] = PV[i].x();
+                B.vy[nb] = PV[i].y();
+                B.vz[nb] = PV[i].z();
+                B.vwx[nb] = walls_[w].velocity.x();
+                B.vwy[nb] = walls_[w].velocity.y();
+                B.vwz[nb] = walls_[w].velocity.z();
+                B.wx[nb] = PW[i].x();
+                B.wy[nb] = PW[i].y();
+                B.wz[nb] = PW[i].z();
+                if (B.pair[nb] != pc)
+                {
+                    const PairConstants& c = PC[pc];
+                    B.pair[nb] = pc;
+                    B.eStar[nb] = c.eStar;
+                    B.muS[nb] = c.muS;
+                    B.muR[nb] = c.muR;
+                    B.cn[nb] = c.cn;
+                    B.ct[nb] = c.ct;
+                    B.tangentialRatio[nb] = c.tangentialRatio;
+                }
+                B.hx[nb] = h.tangential.x();
+                B.hy[nb] = h.tangential.y();
+                B.hz[nb] = h.tangential.z();
+                ++nb;
+                if (nb == detail::WallBatch::capacity)
+                {
+                    flush();
+                }
+            }
+        }
+        if (nb > 0)
+        {
+            flush();
+        }
+        // the same static partition of the particles as above
+        std::size_t c = 0;
+        const std::size_t nc = work.particle.size();
+        #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
         {
             Vec3 f = Vec3::Zero();
@@ -1043,62 +1181,13 @@ void System::computeForces(double kickHalf, bool advanceHistory)
             {
                 gatherPairForces(i, f, t);
             }
-            const int gi = PG[i];
-            const std::uint64_t near = WN[i];
-            if (near != 0 || nw > 64)
+            for (; c < nc && work.particle[c] == i; ++c)
             {
-                const double ri = p_.radius[i];
-                const std::size_t mati = std::size_t(groupMaterial_[std::size_t(gi)]);
-                for (std::size_t w = 0; w < nw; ++w)
-                {
-                    if (w < 64 && ((near >> w) & 1) == 0)
-                    {
-                        continue;
-                    }
-                    ContactHistory& h = wallHistory_[w][i];
-                    WallContact wc;
-                    if (!wallOn[w] || !wallActsOn_[w][std::size_t(gi)]
-                        || !wallContact(walls_[w], wallPts[w], p_.x[i], ri, wc))
-                    {
-                        if (h.tangential.x() != 0 || h.tangential.y() != 0 || h.tangential.z() != 0
-                            || h.rolling.x() != 0 || h.rolling.y() != 0 || h.rolling.z() != 0)
-                        {
-                            h = ContactHistory();
-                        }
-                        continue;
-                    }
-                    ++wallContacts;
-                    ContactGeometry g;
-                    g.n = wc.n;
-                    g.overlap = wc.overlap;
-                    g.rStar = ri;
-                    g.mStar = PM[i];
-                    g.vRel = PV[i] + (ri * PW[i]).cross(g.n) - walls_[w].velocity;
-                    g.omegaRel = PW[i];
-                    g.iStar = 1.4 * PM[i] * ri * ri;
-                    const PairConstants& c = pairConstants_[mati * nm + std::size_t(wallMaterial_[w])];
-                    const ContactResult res = contactForce(g, c, h, dt);
-                    Vec3 m = Vec3::Zero();
-                    if (rolling == RollingModel::constantTorque)
-                    {
-                        m = constantTorqueRolling(g, c, res.normalElastic);
-                    }
-                    else if (rolling == RollingModel::epsd)
-                    {
-                        m = epsdRolling(g, c, res.normalElastic, h, dt);
-                    }
-                    f += res.force;
-                    t += ri * g.n.cross(res.tangential) + m;
-                    const double ratio = wc.overlap / ri;
-                    if (ratio > myWorst)
-                    {
-                        myWorst = ratio;
-                        myParticle = long(i);
-                    }
-                }
+                f += work.force[c];
+                t += work.torque[c];
             }
             CF[i] = f;
-            const GroupParams& grp = groups_[std::size_t(gi)];
+            const GroupParams& grp = groups_[std::size_t(PG[i])];
             const double mi = PM[i];
             const Vec3 fTotal = f + mi * gravity + grp.bodyForce - grp.weightFraction * mi * gravity
                               + EF[i];

@@ -199,6 +199,10 @@ private:
     std::vector<char> wallOnScratch_;
     std::vector<long> newIndexScratch_;       ///< compactRemoved
     std::vector<Vec3> wallPointScratch_;
+    /// Wall contacts of one thread's particles: the batch for the kernel
+    /// and the results in the order (particle, wall).
+    struct WallWork;
+    std::vector<WallWork> wallWork_;
     std::vector<Vec3> accForce_;              ///< pair force sums (one thread)
     std::vector<Vec3> accTorque_;
     bool accClean_ = false;                   ///< accForce_, accTorque_ all zero
