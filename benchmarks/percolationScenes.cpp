@@ -15,7 +15,8 @@
 //   (c) finesMobileBed: the same with the bed mobile (3500 mobile), dt = 1e-6 s,
 //       sampled as (a) by states every 0.05 s of a percolation computed once
 //       (at dt 1e-5 s, cached) over the same first 0.4 s.
-//   (d) latticeScaling: a dense lattice of 1e3 to 1e5 spheres.
+//   (d) latticeScaling: a dense lattice of 1e3 to 1e6 spheres, stored in
+//       lattice order or (shuffled:1, 1e5 and 1e6) in a random order.
 // items_per_second is particle-steps per second (mobile and frozen particles
 // of the scene counted, as LIGGGHTS counts atoms). Counters: pairs per
 // particle in the neighbour list, contacts per particle, neighbour-list
@@ -37,9 +38,12 @@
 #include <string>
 #include <vector>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <numeric>
+#include <random>
 
 using namespace dem;
 
@@ -353,11 +357,14 @@ void finesMobileBed(benchmark::State& state)
 }
 
 /// A dense simple-cubic lattice of n spheres (spacing 0.999 D) in a box
-/// under gravity: every neighbour in contact.
+/// under gravity: every neighbour in contact. order 0: the particles are
+/// stored row by row (neighbours close in memory); 1: in a random order
+/// (as a random insertion leaves them), which shows what memory order costs.
 void latticeScaling(benchmark::State& state)
 {
     const long n = long(state.range(0));
     const int threads = int(state.range(1));
+    const bool shuffled = state.range(2) != 0;
     const long side = long(std::lround(std::cbrt(double(n))));
     const double a = 0.999 * D;
     SimulationParams sim;
@@ -383,20 +390,30 @@ void latticeScaling(benchmark::State& state)
         walls.push_back(p);
     }
     System s(sim, {glass()}, {g}, walls);
-    for (long i = 0; i < side; ++i)
-        for (long j = 0; j < side; ++j)
-            for (long k = 0; k < side; ++k)
-            {
-                s.addParticle(0, D, Vec3((double(i) + 0.5) * a, (double(j) + 0.5) * a, (double(k) + 0.5) * a));
-            }
+    std::vector<long> order(std::size_t(side * side * side));
+    std::iota(order.begin(), order.end(), 0L);
+    if (shuffled)
+    {
+        std::mt19937_64 rng(12345);
+        std::shuffle(order.begin(), order.end(), rng);
+    }
+    for (const long c : order)
+    {
+        const long i = c / (side * side);
+        const long j = (c / side) % side;
+        const long k = c % side;
+        s.addParticle(0, D, Vec3((double(i) + 0.5) * a, (double(j) + 0.5) * a, (double(k) + 0.5) * a));
+    }
     s.step(1);
     long steps = 0;
     const long b0 = s.stats().neighbourBuilds;
     const long a0 = allocations.load();
+    // 10 steps an iteration from 1e6 particles on (a few seconds each)
+    const long chunk = n >= 1000000 ? 10 : 100;
     for (auto _ : state)
     {
-        s.step(100);
-        steps += 100;
+        s.step(chunk);
+        steps += chunk;
     }
     const double np = double(s.particles().size());
     report(state, s, steps, np * double(steps), s.stats().neighbourBuilds - b0,
@@ -411,9 +428,9 @@ BENCHMARK(denseBed)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillis
 BENCHMARK(finesFrozenBed)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(finesMobileBed)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(latticeScaling)
-    ->ArgNames({"n", "threads"})
-    ->Args({1000, 1})->Args({10000, 1})->Args({100000, 1})
-    ->Args({1000, 2})->Args({10000, 2})->Args({100000, 2})
+    ->ArgNames({"n", "threads", "shuffled"})
+    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2}, {0}})
+    ->ArgsProduct({{100000, 1000000}, {1, 2}, {1}})
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 BENCHMARK_MAIN();
