@@ -45,6 +45,7 @@ percolationTest(energyConservationTest verification verification/EnergyConservat
 percolationTest(restartTest verification verification/RestartTest.cpp)
 percolationTest(sieveTest verification verification/SieveTest.cpp)
 percolationTest(threadIndependenceTest verification verification/ThreadIndependenceTest.cpp PROCESSORS 2)
+percolationTest(spatialSortTest verification verification/SpatialSortTest.cpp PROCESSORS 2)
 percolationTest(floatingPointTrapTest unit unit/FloatingPointTrapTest.cpp)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/coupled/CMakeLists.txt)

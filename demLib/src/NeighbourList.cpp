@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <omp.h>
+#include <stdexcept>
 
 namespace dem
 {
@@ -377,6 +378,74 @@ void NeighbourList::renumber(const std::vector<long>& newIndex, std::size_t newS
     torqueJ.assign(nbr.size(), Vec3::Zero());
     touching.assign(nbr.size(), 1);
     buildTransposed();
+}
+
+void NeighbourList::permute(const std::vector<long>& newIndex)
+{
+    // the cells keep their members (a frozen level stays valid)
+    for (auto& g : grids_)
+    {
+        for (int& m : g.members)
+        {
+            m = int(newIndex[std::size_t(m)]);
+        }
+    }
+    // The list can be older than the particle set (particles added since
+    // the last build are at the end, without rows).
+    const std::size_t n = particles();
+    const std::size_t total = newIndex.size();
+    if (n > total)
+    {
+        throw std::logic_error("NeighbourList::permute: the list has more rows than particles");
+    }
+    if (n == 0)
+    {
+        clear();
+        return;
+    }
+    // rows in the new order (counting sort), each row sorted by partner
+    std::vector<std::size_t>& s = prevStart_;
+    std::vector<int>& nb = prevNbr_;
+    std::vector<ContactHistory>& h = prevHist_;
+    s.assign(total + 1, 0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        s[std::size_t(newIndex[i]) + 1] += start[i + 1] - start[i];
+    }
+    for (std::size_t i = 0; i < total; ++i)
+    {
+        s[i + 1] += s[i];
+    }
+    nb.resize(nbr.size());
+    h.resize(hist.size());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const std::size_t r = std::size_t(newIndex[i]);
+        std::size_t o = s[r];
+        for (std::size_t k = start[i]; k < start[i + 1]; ++k, ++o)
+        {
+            nb[o] = int(newIndex[std::size_t(nbr[k])]);
+            h[o] = hist[k];
+        }
+        // insertion sort: a row holds a few entries
+        for (std::size_t a = s[r] + 1; a < o; ++a)
+        {
+            const int key = nb[a];
+            const ContactHistory hk = h[a];
+            std::size_t b = a;
+            while (b > s[r] && nb[b - 1] > key)
+            {
+                nb[b] = nb[b - 1];
+                h[b] = h[b - 1];
+                --b;
+            }
+            nb[b] = key;
+            h[b] = hk;
+        }
+    }
+    start.swap(s);
+    nbr.swap(nb);
+    hist.swap(h);
 }
 
 std::size_t NeighbourList::memoryBytes() const

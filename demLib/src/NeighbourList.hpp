@@ -160,6 +160,11 @@ public:
     /// Renumber particles after removals: newIndex[old] (-1: removed).
     void renumber(const std::vector<long>& newIndex, std::size_t newSize);
 
+    /// Renumber particles after a reordering, newIndex[old] a permutation:
+    /// the pairs and their history are kept (for the next build), the
+    /// per-entry forces are not (the next build resets them).
+    void permute(const std::vector<long>& newIndex);
+
     void clear();
 
     /// After start, nbr and hist were restored from a checkpoint.

@@ -274,6 +274,11 @@ void System::validate()
     {
         throw ParameterError(s + "skinFraction", "must be > 0, got " + fmt(sim_.skinFraction));
     }
+    if (sim_.spatialSortFrom < 0)
+    {
+        throw ParameterError(s + "spatialSortFrom", "must be >= 0 (0: never sort), got "
+            + std::to_string(sim_.spatialSortFrom));
+    }
     if (!(sim_.maxOverlapFraction > 0 && sim_.maxOverlapFraction <= 1))
     {
         throw ParameterError(s + "maxOverlapFraction", "must be in (0, 1], got " + fmt(sim_.maxOverlapFraction));
@@ -724,8 +729,99 @@ void System::ensureInitialised()
     forcesValid_ = true;
 }
 
+namespace
+{
+
+/// The bits of v (21 used) spread to every third bit.
+std::uint64_t spreadBits3(std::uint64_t v)
+{
+    v &= 0x1fffffULL;
+    v = (v | (v << 32)) & 0x1f00000000ffffULL;
+    v = (v | (v << 16)) & 0x1f0000ff0000ffULL;
+    v = (v | (v << 8)) & 0x100f00f00f00f00fULL;
+    v = (v | (v << 4)) & 0x10c30c30c30c30c3ULL;
+    v = (v | (v << 2)) & 0x1249249249249249ULL;
+    return v;
+}
+
+} // namespace
+
+void System::sortParticles()
+{
+    const std::size_t n = p_.size();
+    // cells of the largest diameter plus the skin (those of the largest
+    // size class of the neighbour search), counted from the lowest corner
+    Vec3 lo = p_.x[0];
+    double rMax = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        lo = lo.cwiseMin(p_.x[i]);
+        rMax = std::max(rMax, p_.radius[i]);
+    }
+    const double inv = 1.0 / (2 * rMax + skin_);
+    auto& keys = sortKeys_;
+    keys.resize(n);
+    bool sorted = true;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Vec3 c = (p_.x[i] - lo) * inv;
+        const auto cell = [](double u) { return std::uint64_t(std::min(u, double(0x1fffff))); };
+        keys[i] = {spreadBits3(cell(c.x())) | (spreadBits3(cell(c.y())) << 1)
+                       | (spreadBits3(cell(c.z())) << 2),
+                   std::uint32_t(i)};
+        sorted = sorted && (i == 0 || !(keys[i] < keys[i - 1]));
+    }
+    if (sorted)
+    {
+        return;
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<long>& newIndex = newIndexScratch_;
+    newIndex.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        newIndex[keys[k].second] = long(k);
+    }
+    // gather each array through the order into a buffer and swap: the
+    // buffer then holds the old array, the next one of its type is written
+    // into it (no allocation once the sizes have settled)
+    const auto permute = [&](auto& v, auto& buffer)
+    {
+        buffer.resize(n);
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            buffer[k] = v[keys[k].second];
+        }
+        v.swap(buffer);
+    };
+    permute(p_.id, sortId_);
+    permute(p_.group, sortInt_);
+    permute(p_.radius, sortDouble_);
+    permute(p_.mass, sortDouble_);
+    permute(p_.invMass, sortDouble_);
+    permute(p_.invInertia, sortDouble_);
+    permute(p_.x, sortVec_);
+    permute(p_.v, sortVec_);
+    permute(p_.omega, sortVec_);
+    permute(p_.force, sortVec_);
+    permute(p_.torque, sortVec_);
+    permute(p_.contactForce, sortVec_);
+    permute(p_.externalForce, sortVec_);
+    permute(xAtBuild_, sortVec_);
+    permute(frozen_, sortChar_);
+    for (auto& h : wallHistory_)
+    {
+        permute(h, sortHist_);
+    }
+    list_->permute(newIndex);
+}
+
 void System::rebuildNeighbours()
 {
+    if (sim_.spatialSortFrom > 0 && p_.size() >= std::size_t(sim_.spatialSortFrom))
+    {
+        sortParticles();
+    }
     list_->build(p_.x, p_.radius, frozen_, skin_, nThreads_, generation_);
     xAtBuild_ = p_.x;
     updateWallNear(true);
@@ -1720,7 +1816,8 @@ std::size_t System::memoryBytes() const
     std::size_t s = b(p_.id) + b(p_.group) + b(p_.radius) + b(p_.mass) + b(p_.invMass)
         + b(p_.invInertia) + b(p_.x) + b(p_.v) + b(p_.omega) + b(p_.force) + b(p_.torque)
         + b(p_.contactForce) + b(p_.externalForce) + b(xAtBuild_) + b(frozen_) + b(wallNear_)
-        + b(accForce_) + b(accTorque_);
+        + b(accForce_) + b(accTorque_) + b(sortKeys_) + b(sortVec_) + b(sortDouble_) + b(sortInt_)
+        + b(sortId_) + b(sortChar_) + b(sortHist_) + b(newIndexScratch_);
     for (const auto& h : wallHistory_)
     {
         s += b(h);

@@ -119,6 +119,12 @@ struct SimulationParams
     /// An overlap beyond this fraction of the smaller radius stops the run.
     double maxOverlapFraction = 0.25;
     int threads = 0;                    ///< OpenMP threads; 0: the OpenMP default
+    /// With at least this many particles, they are reordered along a Morton
+    /// (Z-order) curve of their cells at every neighbour-list rebuild, so that
+    /// particles close in space are close in memory (0: never). The index of
+    /// a particle in Particles is then valid until the next step; its id is
+    /// what identifies it.
+    long spatialSortFrom = 1000;
 };
 
 /// Region for random insertion without overlap.

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <vector>
+#include <utility>
 
 namespace dem
 {
@@ -173,6 +174,8 @@ private:
     /// The walls each particle can touch before the next rebuild (from
     /// xAtBuild_); clearFar: clear the wall history of the others.
     void updateWallNear(bool clearFar);
+    /// Reorder the particles along a Morton curve (before a rebuild).
+    void sortParticles();
     void compactRemoved();
 
     SimulationParams sim_;
@@ -197,7 +200,15 @@ private:
 
     std::vector<char> frozen_;                ///< per particle
     std::vector<char> wallOnScratch_;
-    std::vector<long> newIndexScratch_;       ///< compactRemoved
+    std::vector<long> newIndexScratch_;       ///< compactRemoved, sortParticles
+    // sortParticles: keys and the gather buffers of each array type
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> sortKeys_;
+    std::vector<Vec3> sortVec_;
+    std::vector<double> sortDouble_;
+    std::vector<int> sortInt_;
+    std::vector<std::int64_t> sortId_;
+    std::vector<char> sortChar_;
+    std::vector<ContactHistory> sortHist_;
     std::vector<Vec3> wallPointScratch_;
     /// Wall contacts of one thread's particles: the batch for the kernel
     /// and the results in the order (particle, wall).

@@ -337,7 +337,7 @@ void Foam::demProperties::readSimulation(const dictionary& dict)
         {
             "gravity", "rollingModel", "timeStep", "rayleighFraction",
             "skinFraction", "domainMin", "domainMax", "maxOverlapFraction",
-            "threads"
+            "threads", "spatialSortFrom"
         },
         "DEM simulation settings"
     );
@@ -405,6 +405,17 @@ void Foam::demProperties::readSimulation(const dictionary& dict)
     const label threads = d.getOrDefault<label>("threads", s.threads);
     d.require("threads", threads, threads >= 0, ">= 0 (0: OpenMP default)");
     s.threads = threads;
+
+    const label sortFrom =
+        d.getOrDefault<label>("spatialSortFrom", label(s.spatialSortFrom));
+    d.require
+    (
+        "spatialSortFrom",
+        sortFrom,
+        sortFrom >= 0,
+        ">= 0 (particles; 0: never sort)"
+    );
+    s.spatialSortFrom = long(sortFrom);
 }
 
 

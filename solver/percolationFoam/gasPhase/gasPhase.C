@@ -16,6 +16,7 @@
 #include "OSspecific.H"
 
 #include <cmath>
+#include <unordered_map>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -59,26 +60,29 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
     const dem::Particles& p = system.particles();
     const std::size_t n = p.size();
     const std::size_t nPts = points_.size();
-    if (mappedId_.size() != n)
+    if (mappedId_.size() != n || mappedId_ != p.id)
     {
-        // Particles left (exit plane) or were added: keep the points of
-        // those still present (removal keeps the order), remap the rest
+        // Particles left (exit plane), were added, or demLib reordered them
+        // (spatial sorting at a neighbour rebuild): keep the points of those
+        // still present, found by id, and remap the rest
+        std::unordered_map<std::int64_t, std::size_t> old;
+        old.reserve(mappedId_.size());
+        for (std::size_t k = 0; k < mappedId_.size(); ++k)
+        {
+            old.emplace(mappedId_[k], k);
+        }
         std::vector<std::int64_t> id(n, -2);
         std::vector<dem::Vec3> x(n, dem::Vec3::Zero());
         std::vector<scalar> r(n, 0);
         std::vector<label> cells(n*nPts, -1);
-        std::size_t j = 0;
-        for (std::size_t i = 0; i < n && j < mappedId_.size(); ++i)
+        for (std::size_t i = 0; i < n; ++i)
         {
-            std::size_t k = j;
-            while (k < mappedId_.size() && mappedId_[k] != p.id[i])
-            {
-                ++k;
-            }
-            if (k == mappedId_.size())
+            const auto it = old.find(p.id[i]);
+            if (it == old.end())
             {
                 continue;
             }
+            const std::size_t k = it->second;
             id[i] = mappedId_[k];
             x[i] = mappedX_[k];
             r[i] = mappedR_[k];
@@ -88,7 +92,6 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
                 pointCell_.begin() + (k + 1)*nPts,
                 cells.begin() + i*nPts
             );
-            j = k + 1;
         }
         mappedId_.swap(id);
         mappedX_.swap(x);
@@ -473,22 +476,23 @@ std::vector<dem::VtpVectorArray> Foam::gasPhase::vtpArrays
     const std::size_t n = p.size();
     dragOut_.assign(n, dem::Vec3::Zero());
     pressureForceOut_.assign(n, dem::Vec3::Zero());
-    // Particles leave (exit plane) in between: match by id; both lists are
-    // in the particles' order, which removal keeps
-    std::size_t j = 0;
+    // Particles leave (exit plane) or are reordered (spatial sorting) in
+    // between: match by id
+    std::unordered_map<std::int64_t, std::size_t> at;
+    at.reserve(forceId_.size());
+    for (std::size_t j = 0; j < forceId_.size(); ++j)
+    {
+        at.emplace(forceId_[j], j);
+    }
     for (std::size_t i = 0; i < n; ++i)
     {
-        while (j < forceId_.size() && forceId_[j] != p.id[i])
+        const auto it = at.find(p.id[i]);
+        if (it == at.end())
         {
-            ++j;
+            continue;
         }
-        if (j == forceId_.size())
-        {
-            break;
-        }
-        dragOut_[i] = drag_[j];
-        pressureForceOut_[i] = pressureForce_[j];
-        ++j;
+        dragOut_[i] = drag_[it->second];
+        pressureForceOut_[i] = pressureForce_[it->second];
     }
     return
     {

@@ -1,0 +1,224 @@
+// Spatial sorting (SimulationParams::spatialSortFrom): at each neighbour-list
+// rebuild the particles are reordered along a Morton curve. The reordering
+// moves every per-particle quantity and the contact history with its
+// particle, so a sorted run follows the run kept in insertion order: the
+// only change is the order in which the pair forces of a particle are
+// summed (round-off, 1e-16 relative per step, amplified by the contacts of
+// a dense pack). A particle or a contact history left behind by the
+// reordering would be off by its whole displacement (1e-3 to 1e-2 of a
+// diameter over the run), a lost tangential spring by its stretch. Also:
+// particles added after a build, removals (exit plane) in between, and
+// 1 and 2 threads equal bit for bit with sorting on.
+#include "TestSupport.hpp"
+
+#include "demLib/Error.hpp"
+#include "demLib/System.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <memory>
+
+namespace
+{
+
+using demTest::Vec3;
+
+constexpr double dMax = 0.012;
+
+std::unique_ptr<dem::System> pack(long sortFrom, int threads)
+{
+    auto sim = demTest::simulation(Vec3(0, 0, -9.81), 0, dem::RollingModel::constantTorque);
+    sim.spatialSortFrom = sortFrom;
+    sim.threads = threads;
+    // the fines' impacts on this soft glass reach 0.25 of their radius now
+    // and then (a guard, not the subject here)
+    sim.maxOverlapFraction = 0.5;
+    dem::GroupParams packing = demTest::group("packing", "glass", 0);
+    packing.diameterMin = 0.008;
+    packing.diameterMax = dMax;
+    dem::WallParams column;
+    column.name = "column";
+    column.type = dem::WallType::cylinder;
+    column.material = "glass";
+    column.radius = 0.04;
+    auto sieve = demTest::plane("sieve", "glass", Vec3::Zero(), Vec3(0, 0, 1));
+    sieve.groups = {"packing"};
+    dem::ExitParams exit;
+    exit.enabled = true;
+    exit.point = Vec3(0, 0, -0.02);
+    exit.groups = {"fines"};
+    auto s = std::make_unique<dem::System>(
+        sim, std::vector<dem::MaterialParams>{demTest::material("glass", 1e7, 0.3, 2500, 0.4, 5e-4, 0.3)},
+        std::vector<dem::GroupParams>{packing, demTest::group("fines", "glass", 0.002)},
+        std::vector<dem::WallParams>{sieve, column}, exit);
+    dem::InsertionParams ins;
+    ins.group = "packing";
+    ins.count = 300;
+    ins.seed = 31;
+    ins.region.radius = 0.04;
+    ins.region.height = 0.2;
+    ins.velocity = Vec3(0, 0, -0.5);
+    s->insertRandom(ins);
+    // fines below the sieve that leave through the exit plane during the run
+    ins.group = "fines";
+    ins.count = 60;
+    ins.seed = 33;
+    ins.region.centre = Vec3(0, 0, -0.019);
+    ins.region.height = 0.018;
+    ins.velocity = Vec3::Zero();
+    s->insertRandom(ins);
+    return s;
+}
+
+/// Fines thrown into the pack between two runs (after a neighbour build).
+void addFines(dem::System& s)
+{
+    dem::InsertionParams ins;
+    ins.group = "fines";
+    ins.count = 150;
+    ins.seed = 32;
+    ins.region.radius = 0.04;
+    ins.region.centre = Vec3(0, 0, 0.08);
+    ins.region.height = 0.01;
+    ins.velocity = Vec3(0, 0, -0.5);
+    s.insertRandom(ins);
+}
+
+bool insertionOrder(const dem::Particles& p)
+{
+    return std::is_sorted(p.id.begin(), p.id.end());
+}
+
+struct Difference
+{
+    double x = 0;
+    double v = 0;
+    double vMax = 0;
+};
+
+/// Largest differences of position and velocity (spin times 1 cm) of the
+/// particles of a and b matched by id; both must hold the same ids.
+Difference difference(const dem::System& a, const dem::System& b)
+{
+    std::map<std::int64_t, std::size_t> index;
+    for (std::size_t i = 0; i < b.particles().size(); ++i)
+    {
+        index[b.particles().id[i]] = i;
+    }
+    Difference d;
+    const auto& pa = a.particles();
+    const auto& pb = b.particles();
+    EXPECT_EQ(pa.size(), pb.size());
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        const auto it = index.find(pa.id[i]);
+        if (it == index.end())
+        {
+            ADD_FAILURE() << "particle " << pa.id[i] << " missing";
+            continue;
+        }
+        const std::size_t j = it->second;
+        d.x = std::max(d.x, (pa.x[i] - pb.x[j]).norm());
+        d.v = std::max({d.v, (pa.v[i] - pb.v[j]).norm(), 0.01 * (pa.omega[i] - pb.omega[j]).norm()});
+        d.vMax = std::max(d.vMax, pa.v[i].norm());
+    }
+    return d;
+}
+
+} // namespace
+
+TEST(SpatialSort, SortedRunFollowsTheRunInInsertionOrder)
+{
+    // A poured pack with fines falling into it, in insertion order, then
+    // continued from the same state with and without sorting over a window
+    // short enough for the round-off to stay small: this scene is chaotic
+    // (a change of one ulp in one coordinate grows to 2e-8 m and 2.5e-3 m/s
+    // in these 200 steps, measured), yet the sorted run, whose summation
+    // order differs for every particle, stayed within 1e-12 m and 3e-8 m/s.
+    auto base = pack(0, 1);
+    base->step(2000);
+    addFines(*base);
+    base->step(4000);
+    const std::string path = ::testing::TempDir() + "spatialSortFollows.bin";
+    base->writeCheckpoint(path);
+    auto sorted = pack(1, 1);
+    auto plain = pack(0, 1);
+    for (auto* s : {sorted.get(), plain.get()})
+    {
+        s->readCheckpoint(path);
+        s->invalidateNeighbours(); // both rebuild now; the sorted one reorders
+    }
+    std::remove(path.c_str());
+    const long builds0 = sorted->stats().neighbourBuilds;
+    sorted->step(200);
+    plain->step(200);
+    ASSERT_FALSE(insertionOrder(sorted->particles())) << "the particles should have been reordered";
+    ASSERT_TRUE(insertionOrder(plain->particles()));
+    ASSERT_GE(sorted->stats().neighbourBuilds - builds0, 2)
+        << "the window must hold a reordering with contacts carried over";
+    ASSERT_GT(sorted->stats().activeContacts, 300u) << "a real test needs many contacts";
+    const Difference d = difference(*sorted, *plain);
+    EXPECT_LE(d.x, 1e-10) << "largest position difference, m";
+    EXPECT_LE(d.v, 1e-5) << "largest velocity difference, m/s (spin x 1 cm)";
+}
+
+TEST(SpatialSort, OneAndTwoThreadsGiveTheSameState)
+{
+    auto one = pack(1, 1);
+    auto two = pack(1, 2);
+    for (auto* s : {one.get(), two.get()})
+    {
+        s->step(1500);
+        addFines(*s);
+        s->step(2500);
+    }
+    ASSERT_FALSE(insertionOrder(one->particles()));
+    const auto& p1 = one->particles();
+    const auto& p2 = two->particles();
+    ASSERT_EQ(p1.size(), p2.size());
+    std::size_t different = 0;
+    for (std::size_t i = 0; i < p1.size(); ++i)
+    {
+        different += (p1.id[i] != p2.id[i] || p1.x[i] != p2.x[i] || p1.v[i] != p2.v[i]
+                      || p1.omega[i] != p2.omega[i]) ? 1 : 0;
+    }
+    EXPECT_EQ(different, 0u) << "particles whose state differs between 1 and 2 threads";
+}
+
+TEST(SpatialSort, RestartEqualsContinuation)
+{
+    auto run = pack(1, 1);
+    run->step(1500);
+    addFines(*run);
+    run->step(1000);
+    const std::string path = ::testing::TempDir() + "spatialSortRestart.bin";
+    run->writeCheckpoint(path);
+    run->step(1500);
+    auto restarted = pack(1, 1);
+    restarted->readCheckpoint(path);
+    restarted->step(1500);
+    std::remove(path.c_str());
+    ASSERT_FALSE(insertionOrder(run->particles()));
+    const auto& a = run->particles();
+    const auto& b = restarted->particles();
+    ASSERT_EQ(a.size(), b.size());
+    std::size_t different = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        different += (a.id[i] != b.id[i] || a.x[i] != b.x[i] || a.v[i] != b.v[i]
+                      || a.omega[i] != b.omega[i]) ? 1 : 0;
+    }
+    EXPECT_EQ(different, 0u) << "particles whose state differs after the restart";
+}
+
+TEST(SpatialSort, NegativeThresholdIsRefused)
+{
+    auto sim = demTest::simulation(Vec3(0, 0, -9.81), 0, dem::RollingModel::constantTorque);
+    sim.spatialSortFrom = -1;
+    EXPECT_THROW(dem::System(sim, {demTest::material("glass", 1e7, 0.3, 2500, 0.4, 5e-4, 0.3)},
+                             {demTest::group("fines", "glass", 0.002)}, {}),
+                 dem::ParameterError);
+}
