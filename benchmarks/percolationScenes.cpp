@@ -16,7 +16,8 @@
 //       sampled as (a) by states every 0.05 s of a percolation computed once
 //       (at dt 1e-5 s, cached) over the same first 0.4 s.
 //   (d) latticeScaling: a dense lattice of 1e3 to 1e6 spheres, stored in
-//       lattice order or (shuffled:1, 1e5 and 1e6) in a random order.
+//       lattice order or (shuffled:1, 1e5 and 1e6) in a random order, with
+//       demLib's spatial sorting (sort:1) or without (sort:0).
 // items_per_second is particle-steps per second (mobile and frozen particles
 // of the scene counted, as LIGGGHTS counts atoms). Counters: pairs per
 // particle in the neighbour list, contacts per particle, neighbour-list
@@ -359,17 +360,20 @@ void finesMobileBed(benchmark::State& state)
 /// A dense simple-cubic lattice of n spheres (spacing 0.999 D) in a box
 /// under gravity: every neighbour in contact. order 0: the particles are
 /// stored row by row (neighbours close in memory); 1: in a random order
-/// (as a random insertion leaves them), which shows what memory order costs.
+/// (as a random insertion leaves them), which shows what memory order costs;
+/// sort 1: demLib's spatial sorting on (the default), 0: off.
 void latticeScaling(benchmark::State& state)
 {
     const long n = long(state.range(0));
     const int threads = int(state.range(1));
     const bool shuffled = state.range(2) != 0;
+    const bool sorted = state.range(3) != 0;
     const long side = long(std::lround(std::cbrt(double(n))));
     const double a = 0.999 * D;
     SimulationParams sim;
     sim.timeStep = 1e-6;
     sim.threads = threads;
+    sim.spatialSortFrom = sorted ? 1000 : 0;
     sim.domainMin = Vec3::Constant(-1);
     sim.domainMax = Vec3::Constant(10);
     GroupParams g;
@@ -428,9 +432,9 @@ BENCHMARK(denseBed)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillis
 BENCHMARK(finesFrozenBed)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(finesMobileBed)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(latticeScaling)
-    ->ArgNames({"n", "threads", "shuffled"})
-    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2}, {0}})
-    ->ArgsProduct({{100000, 1000000}, {1, 2}, {1}})
+    ->ArgNames({"n", "threads", "shuffled", "sort"})
+    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2}, {0}, {1}})
+    ->ArgsProduct({{100000, 1000000}, {1, 2}, {1}, {0, 1}})
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -601,6 +601,7 @@ void System::setGroupFrozen(int group, bool frozen)
             p_.invInertia[i] = 1.0 / (0.4 * p_.mass[i] * r * r);
         }
     }
+    accClean_ = false; // a particle frozen now may hold a sum
     particlesChanged_ = true;
     ++generation_;
 }
@@ -750,28 +751,34 @@ void System::sortParticles()
 {
     const std::size_t n = p_.size();
     // cells of the largest diameter plus the skin (those of the largest
-    // size class of the neighbour search), counted from the lowest corner
-    Vec3 lo = p_.x[0];
+    // size class of the neighbour search), fixed in space from domainMin
     double rMax = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
-        lo = lo.cwiseMin(p_.x[i]);
         rMax = std::max(rMax, p_.radius[i]);
     }
+    const Vec3 lo = sim_.domainMin;
     const double inv = 1.0 / (2 * rMax + skin_);
     auto& keys = sortKeys_;
     keys.resize(n);
-    bool sorted = true;
+    std::size_t descents = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
         const Vec3 c = (p_.x[i] - lo) * inv;
-        const auto cell = [](double u) { return std::uint64_t(std::min(u, double(0x1fffff))); };
+        const auto cell = [](double u)
+        {
+            return std::uint64_t(std::clamp(u, 0.0, double(0x1fffff)));
+        };
         keys[i] = {spreadBits3(cell(c.x())) | (spreadBits3(cell(c.y())) << 1)
                        | (spreadBits3(cell(c.z())) << 2),
                    std::uint32_t(i)};
-        sorted = sorted && (i == 0 || !(keys[i] < keys[i - 1]));
+        descents += (i > 0 && keys[i].first < keys[i - 1].first) ? 1 : 0;
     }
-    if (sorted)
+    // Reorder only when an eighth of the particles are out of order (a
+    // state function, so a restarted run sorts when the uninterrupted one
+    // does): the few fines that change cell between two rebuilds are not
+    // worth a permutation of every array.
+    if (8 * descents <= n)
     {
         return;
     }
@@ -971,12 +978,19 @@ void System::computeForces(double kickHalf, bool advanceHistory)
                     TJ[k] = tj;
                     if (direct)
                     {
-                        const std::size_t i = std::size_t(B.self[l]);
-                        const std::size_t j = std::size_t(B.partner[l]);
-                        AF[i] += f;
-                        AT[i] += ti;
-                        AF[j] -= f;
-                        AT[j] += tj;
+                        // frozen particles (inverse mass 0) need no sum
+                        if (B.invMi[l] != 0)
+                        {
+                            const std::size_t i = std::size_t(B.self[l]);
+                            AF[i] += f;
+                            AT[i] += ti;
+                        }
+                        if (B.invMj[l] != 0)
+                        {
+                            const std::size_t j = std::size_t(B.partner[l]);
+                            AF[j] -= f;
+                            AT[j] += tj;
+                        }
                     }
                     if (B.ratio[l] > myWorst)
                     {
@@ -1258,6 +1272,12 @@ void System::computeForces(double kickHalf, bool advanceHistory)
         #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
         {
+            // frozen particles need no force (refreshFrozenContactForces);
+            // their sums stay zero
+            if (FZ[i])
+            {
+                continue;
+            }
             Vec3 f = Vec3::Zero();
             Vec3 t = Vec3::Zero();
             if (direct)
@@ -1267,11 +1287,6 @@ void System::computeForces(double kickHalf, bool advanceHistory)
                 t = AT[i];
                 AF[i].setZero();
                 AT[i].setZero();
-            }
-            // frozen particles need no force (refreshFrozenContactForces)
-            if (FZ[i])
-            {
-                continue;
             }
             if (!direct)
             {
