@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <omp.h>
+#include <stdexcept>
 
 namespace dem
 {
@@ -25,10 +26,11 @@ void NeighbourList::clear()
     hist.clear();
     tStart.assign(1, 0);
     tPos.clear();
+    tSplit.clear();
     forceI.clear();
     torqueI.clear();
-    tForce.clear();
-    tTorque.clear();
+    torqueJ.clear();
+    tEntry.clear();
     touching.clear();
 }
 
@@ -266,13 +268,11 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
 
     detail::reserveFor(forceI, total);
     detail::reserveFor(torqueI, total);
-    detail::reserveFor(tForce, total);
-    detail::reserveFor(tTorque, total);
+    detail::reserveFor(torqueJ, total);
     detail::reserveFor(touching, total);
     forceI.assign(total, Vec3::Zero());
     torqueI.assign(total, Vec3::Zero());
-    tForce.assign(total, Vec3::Zero());
-    tTorque.assign(total, Vec3::Zero());
+    torqueJ.assign(total, Vec3::Zero());
     touching.assign(total, 1);
     buildTransposed();
     reserveSpare();
@@ -301,10 +301,23 @@ void NeighbourList::buildTransposed()
     detail::reserveFor(tPos, nbr.size());
     tPos.resize(nbr.size());
     count_.assign(n, 0);
-    for (std::size_t k = 0; k < nbr.size(); ++k)
+    tSplit.assign(n, 0);
+    detail::reserveFor(tEntry, nbr.size());
+    tEntry.resize(nbr.size());
+    for (std::size_t i = 0; i < n; ++i)
     {
-        const std::size_t j = std::size_t(nbr[k]);
-        tPos[k] = tStart[j] + count_[j]++;
+        for (std::size_t k = start[i]; k < start[i + 1]; ++k)
+        {
+            const std::size_t j = std::size_t(nbr[k]);
+            const std::size_t q = tStart[j] + count_[j]++;
+            tPos[k] = q;
+            tEntry[q] = k;
+            tSplit[j] += i < j ? 1 : 0;
+        }
+    }
+    for (std::size_t j = 0; j < n; ++j)
+    {
+        tSplit[j] += tStart[j];
     }
 }
 
@@ -362,18 +375,86 @@ void NeighbourList::renumber(const std::vector<long>& newIndex, std::size_t newS
     hist.swap(h);
     forceI.assign(nbr.size(), Vec3::Zero());
     torqueI.assign(nbr.size(), Vec3::Zero());
-    tForce.assign(nbr.size(), Vec3::Zero());
-    tTorque.assign(nbr.size(), Vec3::Zero());
+    torqueJ.assign(nbr.size(), Vec3::Zero());
     touching.assign(nbr.size(), 1);
     buildTransposed();
+}
+
+void NeighbourList::permute(const std::vector<long>& newIndex)
+{
+    // the cells keep their members (a frozen level stays valid)
+    for (auto& g : grids_)
+    {
+        for (int& m : g.members)
+        {
+            m = int(newIndex[std::size_t(m)]);
+        }
+    }
+    // The list can be older than the particle set (particles added since
+    // the last build are at the end, without rows).
+    const std::size_t n = particles();
+    const std::size_t total = newIndex.size();
+    if (n > total)
+    {
+        throw std::logic_error("NeighbourList::permute: the list has more rows than particles");
+    }
+    if (n == 0)
+    {
+        clear();
+        return;
+    }
+    // rows in the new order (counting sort), each row sorted by partner
+    std::vector<std::size_t>& s = prevStart_;
+    std::vector<int>& nb = prevNbr_;
+    std::vector<ContactHistory>& h = prevHist_;
+    s.assign(total + 1, 0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        s[std::size_t(newIndex[i]) + 1] += start[i + 1] - start[i];
+    }
+    for (std::size_t i = 0; i < total; ++i)
+    {
+        s[i + 1] += s[i];
+    }
+    nb.resize(nbr.size());
+    h.resize(hist.size());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const std::size_t r = std::size_t(newIndex[i]);
+        std::size_t o = s[r];
+        for (std::size_t k = start[i]; k < start[i + 1]; ++k, ++o)
+        {
+            nb[o] = int(newIndex[std::size_t(nbr[k])]);
+            h[o] = hist[k];
+        }
+        // insertion sort: a row holds a few entries
+        for (std::size_t a = s[r] + 1; a < o; ++a)
+        {
+            const int key = nb[a];
+            const ContactHistory hk = h[a];
+            std::size_t b = a;
+            while (b > s[r] && nb[b - 1] > key)
+            {
+                nb[b] = nb[b - 1];
+                h[b] = h[b - 1];
+                --b;
+            }
+            nb[b] = key;
+            h[b] = hk;
+        }
+    }
+    start.swap(s);
+    nbr.swap(nb);
+    hist.swap(h);
 }
 
 std::size_t NeighbourList::memoryBytes() const
 {
     std::size_t bytes = start.capacity() * sizeof(std::size_t) + nbr.capacity() * sizeof(int)
          + hist.capacity() * sizeof(ContactHistory) + tStart.capacity() * sizeof(std::size_t)
-         + tPos.capacity() * sizeof(std::size_t)
-         + (forceI.capacity() + torqueI.capacity() + tForce.capacity() + tTorque.capacity()) * sizeof(Vec3)
+         + (tPos.capacity() + tSplit.capacity()) * sizeof(std::size_t)
+         + (forceI.capacity() + torqueI.capacity() + torqueJ.capacity()) * sizeof(Vec3)
+         + tEntry.capacity() * sizeof(std::size_t)
          + touching.capacity() + count_.capacity() * sizeof(std::size_t)
          + prevStart_.capacity() * sizeof(std::size_t) + prevNbr_.capacity() * sizeof(int)
          + prevHist_.capacity() * sizeof(ContactHistory)

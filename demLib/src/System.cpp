@@ -128,6 +128,38 @@ bool wallContact(const WallParams& w, const Vec3& point, const Vec3& x, double r
     return false;
 }
 
+/// Whether a sphere of radius r at x can touch the wall after moving by
+/// less than margin: its surface within margin of the wall (a bound: the
+/// distances below change by at most the displacement).
+bool wallNear(const WallParams& w, const Vec3& point, const Vec3& x, double r, double margin)
+{
+    const double reach = r + margin;
+    switch (w.type)
+    {
+    case WallType::plane:
+        return (x - point).dot(w.normal) < reach;
+    case WallType::rectangle:
+    {
+        const Vec3 a2 = w.normal.cross(w.axis1);
+        const Vec3 d = x - point;
+        const double u = std::clamp(d.dot(w.axis1), -w.halfLength1, w.halfLength1);
+        const double v = std::clamp(d.dot(a2), -w.halfLength2, w.halfLength2);
+        return (d - u * w.axis1 - v * a2).squaredNorm() < reach * reach;
+    }
+    case WallType::cylinder:
+    {
+        const Vec3 d = x - point;
+        const double s = d.dot(w.axis);
+        if (s < w.axialMin - margin || s > w.axialMax + margin)
+        {
+            return false;
+        }
+        return w.radius - (d - s * w.axis).norm() < reach;
+    }
+    }
+    return true;
+}
+
 template<class T>
 void writeVector(std::ofstream& os, const std::vector<T>& v)
 {
@@ -179,6 +211,21 @@ constexpr char checkpointMagic[8] = {'D', 'E', 'M', 'L', 'I', 'B', 'C', '4'};
 
 } // namespace
 
+struct System::WallWork
+{
+    detail::WallBatch batch;
+    std::vector<std::size_t> particle;
+    std::vector<Vec3> force;
+    std::vector<Vec3> torque;
+
+    void clear()
+    {
+        particle.clear();
+        force.clear();
+        torque.clear();
+    }
+};
+
 System::System(SimulationParams sim, std::vector<MaterialParams> materials,
                std::vector<GroupParams> groups, std::vector<WallParams> walls,
                ExitParams exit)
@@ -226,6 +273,11 @@ void System::validate()
     if (!finitePositive(sim_.skinFraction))
     {
         throw ParameterError(s + "skinFraction", "must be > 0, got " + fmt(sim_.skinFraction));
+    }
+    if (sim_.spatialSortFrom < 0)
+    {
+        throw ParameterError(s + "spatialSortFrom", "must be >= 0 (0: never sort), got "
+            + std::to_string(sim_.spatialSortFrom));
     }
     if (!(sim_.maxOverlapFraction > 0 && sim_.maxOverlapFraction <= 1))
     {
@@ -510,6 +562,7 @@ std::int64_t System::addParticle(int group, double diameter, const Vec3& x, cons
     p_.contactForce.push_back(Vec3::Zero());
     p_.externalForce.push_back(Vec3::Zero());
     xAtBuild_.push_back(x);
+    wallNear_.push_back(~std::uint64_t(0));
     frozen_.push_back(g.frozen ? 1 : 0);
     for (auto& h : wallHistory_)
     {
@@ -548,6 +601,7 @@ void System::setGroupFrozen(int group, bool frozen)
             p_.invInertia[i] = 1.0 / (0.4 * p_.mass[i] * r * r);
         }
     }
+    accClean_ = false; // a particle frozen now may hold a sum
     particlesChanged_ = true;
     ++generation_;
 }
@@ -676,12 +730,147 @@ void System::ensureInitialised()
     forcesValid_ = true;
 }
 
+namespace
+{
+
+/// The bits of v (21 used) spread to every third bit.
+std::uint64_t spreadBits3(std::uint64_t v)
+{
+    v &= 0x1fffffULL;
+    v = (v | (v << 32)) & 0x1f00000000ffffULL;
+    v = (v | (v << 16)) & 0x1f0000ff0000ffULL;
+    v = (v | (v << 8)) & 0x100f00f00f00f00fULL;
+    v = (v | (v << 4)) & 0x10c30c30c30c30c3ULL;
+    v = (v | (v << 2)) & 0x1249249249249249ULL;
+    return v;
+}
+
+} // namespace
+
+void System::sortParticles()
+{
+    const std::size_t n = p_.size();
+    // cells of the largest diameter plus the skin (those of the largest
+    // size class of the neighbour search), fixed in space from domainMin
+    double rMax = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        rMax = std::max(rMax, p_.radius[i]);
+    }
+    const Vec3 lo = sim_.domainMin;
+    const double inv = 1.0 / (2 * rMax + skin_);
+    auto& keys = sortKeys_;
+    keys.resize(n);
+    std::size_t descents = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Vec3 c = (p_.x[i] - lo) * inv;
+        const auto cell = [](double u)
+        {
+            return std::uint64_t(std::clamp(u, 0.0, double(0x1fffff)));
+        };
+        keys[i] = {spreadBits3(cell(c.x())) | (spreadBits3(cell(c.y())) << 1)
+                       | (spreadBits3(cell(c.z())) << 2),
+                   std::uint32_t(i)};
+        descents += (i > 0 && keys[i].first < keys[i - 1].first) ? 1 : 0;
+    }
+    // Reorder only when an eighth of the particles are out of order (a
+    // state function, so a restarted run sorts when the uninterrupted one
+    // does): the few fines that change cell between two rebuilds are not
+    // worth a permutation of every array.
+    if (8 * descents <= n)
+    {
+        return;
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<long>& newIndex = newIndexScratch_;
+    newIndex.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        newIndex[keys[k].second] = long(k);
+    }
+    // gather each array through the order into a buffer and swap: the
+    // buffer then holds the old array, the next one of its type is written
+    // into it (no allocation once the sizes have settled)
+    const auto permute = [&](auto& v, auto& buffer)
+    {
+        buffer.resize(n);
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            buffer[k] = v[keys[k].second];
+        }
+        v.swap(buffer);
+    };
+    permute(p_.id, sortId_);
+    permute(p_.group, sortInt_);
+    permute(p_.radius, sortDouble_);
+    permute(p_.mass, sortDouble_);
+    permute(p_.invMass, sortDouble_);
+    permute(p_.invInertia, sortDouble_);
+    permute(p_.x, sortVec_);
+    permute(p_.v, sortVec_);
+    permute(p_.omega, sortVec_);
+    permute(p_.force, sortVec_);
+    permute(p_.torque, sortVec_);
+    permute(p_.contactForce, sortVec_);
+    permute(p_.externalForce, sortVec_);
+    permute(xAtBuild_, sortVec_);
+    permute(frozen_, sortChar_);
+    for (auto& h : wallHistory_)
+    {
+        permute(h, sortHist_);
+    }
+    list_->permute(newIndex);
+}
+
 void System::rebuildNeighbours()
 {
+    if (sim_.spatialSortFrom > 0 && p_.size() >= std::size_t(sim_.spatialSortFrom))
+    {
+        sortParticles();
+    }
     list_->build(p_.x, p_.radius, frozen_, skin_, nThreads_, generation_);
     xAtBuild_ = p_.x;
+    updateWallNear(true);
     ++stats_.neighbourBuilds;
     stats_.neighbourPairs = list_->size();
+}
+
+void System::updateWallNear(bool clearFar)
+{
+    // Walls a particle can reach before the next rebuild (it moves less
+    // than half the skin until then): the force evaluation skips the
+    // others. Their history is cleared here, as the evaluation would have
+    // done (no contact now, none until the next rebuild). A moving wall,
+    // and any wall beyond the 64 of the mask, is always evaluated.
+    const std::size_t n = p_.size();
+    const std::size_t nw = walls_.size();
+    wallNear_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        std::uint64_t near = 0;
+        const std::size_t g = std::size_t(p_.group[i]);
+        for (std::size_t w = 0; w < nw; ++w)
+        {
+            const bool moving = walls_[w].velocity != Vec3::Zero();
+            if (w >= 64 || moving
+                || (wallActsOn_[w][g] && wallNear(walls_[w], walls_[w].point, xAtBuild_[i], p_.radius[i], skin_)))
+            {
+                if (w < 64)
+                {
+                    near |= std::uint64_t(1) << w;
+                }
+                continue;
+            }
+            ContactHistory& h = wallHistory_[w][i];
+            if (clearFar && (h.tangential.x() != 0 || h.tangential.y() != 0 || h.tangential.z() != 0
+                || h.rolling.x() != 0 || h.rolling.y() != 0 || h.rolling.z() != 0))
+            {
+                h = ContactHistory();
+            }
+        }
+        wallNear_[i] = near;
+    }
 }
 
 bool System::wallActive(std::size_t w) const
@@ -712,171 +901,223 @@ void System::computeForces(double kickHalf, bool advanceHistory)
         L.batches.resize(std::size_t(nThreads_));
     }
 
-    // Pairs in contact are collected in batches and evaluated by the
-    // vectorised kernel (the law of ContactLaw.hpp, same operations).
-    #pragma omp parallel num_threads(nThreads_)
+    // One thread: the pair forces are summed per particle as they are
+    // computed (in the order of the entries); with more, each particle
+    // gathers them from the per-entry arrays afterwards in the same order
+    // (the transposed entries of the rows before its own, its own, those of
+    // the rows after), so the sums are the same bit for bit.
+    const bool direct = nThreads_ == 1;
+    if (direct && !(accClean_ && accForce_.size() == n))
     {
-        double myWorst = 0;
-        long myEntry = -1;
-        std::size_t myContacts = 0;
-        detail::ContactBatch& B = L.batches[std::size_t(omp_get_thread_num())];
-        int nb = 0;
-        const bool constantTorque = rolling == RollingModel::constantTorque;
-        const auto flush = [&]()
+        accForce_.assign(n, Vec3::Zero());
+        accTorque_.assign(n, Vec3::Zero());
+    }
+    accClean_ = false;
+    Vec3* __restrict AF = accForce_.data();
+    Vec3* __restrict AT = accTorque_.data();
+    {
+        // Pairs in contact are collected in batches and evaluated by the
+        // vectorised kernel (the law of ContactLaw.hpp, same operations).
+        // The arrays are read through local pointers: stores into the batch and
+        // the flags (char) would otherwise make the compiler reload every
+        // vector's data pointer after each store.
+        const Vec3* __restrict X = p_.x.data();
+        const Vec3* __restrict V = p_.v.data();
+        const Vec3* __restrict W = p_.omega.data();
+        const double* __restrict R = p_.radius.data();
+        const double* __restrict IM = p_.invMass.data();
+        const int* __restrict G = p_.group.data();
+        const int* __restrict GM = groupMaterial_.data();
+        const PairConstants* __restrict PC = pairConstants_.data();
+        const std::size_t* __restrict LS = L.start.data();
+        const int* __restrict NB = L.nbr.data();
+        ContactHistory* __restrict H = L.hist.data();
+        char* __restrict TOUCH = L.touching.data();
+        Vec3* __restrict FI = L.forceI.data();
+        Vec3* __restrict TI = L.torqueI.data();
+        Vec3* __restrict TJ = L.torqueJ.data();
+        #pragma omp parallel num_threads(nThreads_)
         {
-            detail::contactKernel(B, nb, dt, constantTorque);
-            for (int l = 0; l < nb; ++l)
+            double myWorst = 0;
+            long myEntry = -1;
+            std::size_t myContacts = 0;
+            detail::ContactBatch& B = L.batches[std::size_t(omp_get_thread_num())];
+            int nb = 0;
+            const bool constantTorque = rolling == RollingModel::constantTorque;
+            const auto flush = [&]()
             {
-                const std::size_t k = B.entry[l];
-                ContactHistory& h = L.hist[k];
-                h.tangential = Vec3(B.hx[l], B.hy[l], B.hz[l]);
-                Vec3 m(B.mx[l], B.my[l], B.mz[l]);
-                const double ri = B.ri[l];
-                const double rj = B.rj[l];
-                if (rolling == RollingModel::epsd)
-                {
-                    ContactGeometry g;
-                    g.n = Vec3(B.nx[l], B.ny[l], B.nz[l]);
-                    g.overlap = B.overlap[l];
-                    g.omegaRel = Vec3(B.wix[l] - B.wjx[l], B.wiy[l] - B.wjy[l], B.wiz[l] - B.wjz[l]);
-                    const double invMi = B.invMi[l];
-                    const double invMj = B.invMj[l];
-                    g.iStar = 1.0 / (invMi / (1.4 * ri * ri) + invMj / (1.4 * rj * rj));
-                    PairConstants c;
-                    c.muR = B.muR[l];
-                    c.etaR = pairConstants_[B.pair[l]].etaR;
-                    m = epsdRolling(g, c, B.fcn[l], h, dt);
-                }
-                const Vec3 tanTorque(B.ttx[l], B.tty[l], B.ttz[l]);
-                const Vec3 f(B.fx[l], B.fy[l], B.fz[l]);
-                L.forceI[k] = f;
-                L.torqueI[k] = ri * tanTorque + m;
-                const std::size_t q = L.tPos[k];
-                L.tForce[q] = f;
-                L.tTorque[q] = rj * tanTorque - m;
-                if (B.ratio[l] > myWorst)
-                {
-                    myWorst = B.ratio[l];
-                    myEntry = long(k);
-                }
-            }
-            myContacts += std::size_t(nb);
-            nb = 0;
-        };
-        #pragma omp for schedule(dynamic, 256) nowait
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const std::size_t k0 = L.start[i];
-            const std::size_t k1 = L.start[i + 1];
-            if (k0 == k1)
-            {
-                continue;
-            }
-            const Vec3 xi = p_.x[i];
-            const Vec3 vi = p_.v[i];
-            const Vec3 wi = p_.omega[i];
-            const double ri = p_.radius[i];
-            const double invMi = p_.invMass[i];
-            const std::size_t mati = std::size_t(groupMaterial_[std::size_t(p_.group[i])]);
-            constexpr std::size_t cap = std::size_t(detail::ContactBatch::capacity);
-            for (std::size_t kb = k0; kb < k1; kb += cap)
-            {
-                const std::size_t ke = std::min(k1, kb + cap);
-                if (std::size_t(nb) + (ke - kb) > cap)
-                {
-                    flush();
-                }
-                // the pairs in contact, appended to the batch without a
-                // branch on contact (it is not predictable)
-                int end = nb;
-                for (std::size_t k = kb; k < ke; ++k)
-                {
-                    const std::size_t j = std::size_t(L.nbr[k]);
-                    const Vec3 d = p_.x[j] - xi;
-                    const double rj = p_.radius[j];
-                    const double rs = ri + rj;
-                    const double dist2 = d.squaredNorm();
-                    const bool touch = dist2 < rs * rs;
-                    if (!touch & (L.touching[k] != 0))
-                    {
-                        // separation: written once (most pairs of the list never touch)
-                        L.hist[k] = ContactHistory();
-                        L.forceI[k].setZero();
-                        L.torqueI[k].setZero();
-                        L.tForce[L.tPos[k]].setZero();
-                        L.tTorque[L.tPos[k]].setZero();
-                    }
-                    L.touching[k] = touch ? 1 : 0;
-                    B.entry[end] = k;
-                    B.partner[end] = int(j);
-                    B.dx[end] = d.x();
-                    B.dy[end] = d.y();
-                    B.dz[end] = d.z();
-                    B.dist2[end] = dist2;
-                    B.rj[end] = rj;
-                    end += touch ? 1 : 0;
-                }
-                for (int l = nb; l < end; ++l)
+                detail::contactKernel(B, nb, dt, constantTorque);
+                for (int l = 0; l < nb; ++l)
                 {
                     const std::size_t k = B.entry[l];
-                    const std::size_t j = std::size_t(B.partner[l]);
-                    const std::size_t pc = mati * nm + std::size_t(groupMaterial_[std::size_t(p_.group[j])]);
-                    const Vec3& vj = p_.v[j];
-                    const Vec3& wj = p_.omega[j];
-                    const Vec3& ht = L.hist[k].tangential;
-                    B.ri[l] = ri;
-                    B.invMi[l] = invMi;
-                    B.invMj[l] = p_.invMass[j];
-                    B.vx[l] = vi.x() - vj.x();
-                    B.vy[l] = vi.y() - vj.y();
-                    B.vz[l] = vi.z() - vj.z();
-                    B.wix[l] = wi.x();
-                    B.wiy[l] = wi.y();
-                    B.wiz[l] = wi.z();
-                    B.wjx[l] = wj.x();
-                    B.wjy[l] = wj.y();
-                    B.wjz[l] = wj.z();
-                    if (B.pair[l] != pc)
+                    ContactHistory& h = H[k];
+                    h.tangential = Vec3(B.hx[l], B.hy[l], B.hz[l]);
+                    Vec3 m(B.mx[l], B.my[l], B.mz[l]);
+                    const double ri = B.ri[l];
+                    const double rj = B.rj[l];
+                    if (rolling == RollingModel::epsd)
                     {
-                        // the lane keeps the constants of its last pair type
-                        const PairConstants& c = pairConstants_[pc];
-                        B.pair[l] = pc;
-                        B.eStar[l] = c.eStar;
-                        B.muS[l] = c.muS;
-                        B.muR[l] = c.muR;
-                        B.cn[l] = c.cn;
-                        B.ct[l] = c.ct;
-                        B.tangentialRatio[l] = c.tangentialRatio;
+                        ContactGeometry g;
+                        g.n = Vec3(B.nx[l], B.ny[l], B.nz[l]);
+                        g.overlap = B.overlap[l];
+                        g.omegaRel = Vec3(B.wix[l] - B.wjx[l], B.wiy[l] - B.wjy[l], B.wiz[l] - B.wjz[l]);
+                        const double invMi = B.invMi[l];
+                        const double invMj = B.invMj[l];
+                        g.iStar = 1.0 / (invMi / (1.4 * ri * ri) + invMj / (1.4 * rj * rj));
+                        PairConstants c;
+                        c.muR = B.muR[l];
+                        c.etaR = PC[B.pair[l]].etaR;
+                        m = epsdRolling(g, c, B.fcn[l], h, dt);
                     }
-                    B.hx[l] = ht.x();
-                    B.hy[l] = ht.y();
-                    B.hz[l] = ht.z();
+                    const Vec3 tanTorque(B.ttx[l], B.tty[l], B.ttz[l]);
+                    const Vec3 f(B.fx[l], B.fy[l], B.fz[l]);
+                    const Vec3 ti = ri * tanTorque + m;
+                    const Vec3 tj = rj * tanTorque - m;
+                    FI[k] = f;
+                    TI[k] = ti;
+                    TJ[k] = tj;
+                    if (direct)
+                    {
+                        // frozen particles (inverse mass 0) need no sum
+                        if (B.invMi[l] != 0)
+                        {
+                            const std::size_t i = std::size_t(B.self[l]);
+                            AF[i] += f;
+                            AT[i] += ti;
+                        }
+                        if (B.invMj[l] != 0)
+                        {
+                            const std::size_t j = std::size_t(B.partner[l]);
+                            AF[j] -= f;
+                            AT[j] += tj;
+                        }
+                    }
+                    if (B.ratio[l] > myWorst)
+                    {
+                        myWorst = B.ratio[l];
+                        myEntry = long(k);
+                    }
                 }
-                nb = end;
-                if (nb == int(cap))
+                myContacts += std::size_t(nb);
+                nb = 0;
+            };
+            #pragma omp for schedule(dynamic, 256) nowait
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const std::size_t k0 = LS[i];
+                const std::size_t k1 = LS[i + 1];
+                if (k0 == k1)
                 {
-                    flush();
+                    continue;
+                }
+                const Vec3 xi = X[i];
+                const Vec3 vi = V[i];
+                const Vec3 wi = W[i];
+                const double ri = R[i];
+                const double invMi = IM[i];
+                const std::size_t mati = std::size_t(GM[std::size_t(G[i])]);
+                constexpr std::size_t cap = std::size_t(detail::ContactBatch::capacity);
+                for (std::size_t kb = k0; kb < k1; kb += cap)
+                {
+                    const std::size_t ke = std::min(k1, kb + cap);
+                    if (std::size_t(nb) + (ke - kb) > cap)
+                    {
+                        flush();
+                    }
+                    // the pairs in contact, appended to the batch without a
+                    // branch on contact (it is not predictable)
+                    int end = nb;
+                    for (std::size_t k = kb; k < ke; ++k)
+                    {
+                        const std::size_t j = std::size_t(NB[k]);
+                        const Vec3 d = X[j] - xi;
+                        const double rj = R[j];
+                        const double rs = ri + rj;
+                        const double dist2 = d.squaredNorm();
+                        const bool touch = dist2 < rs * rs;
+                        if (!touch & (TOUCH[k] != 0))
+                        {
+                            // separation: written once (most pairs of the list never touch)
+                            H[k] = ContactHistory();
+                            FI[k].setZero();
+                            TI[k].setZero();
+                            TJ[k].setZero();
+                        }
+                        TOUCH[k] = touch ? 1 : 0;
+                        B.entry[end] = k;
+                        B.self[end] = int(i);
+                        B.partner[end] = int(j);
+                        B.dx[end] = d.x();
+                        B.dy[end] = d.y();
+                        B.dz[end] = d.z();
+                        B.dist2[end] = dist2;
+                        B.rj[end] = rj;
+                        end += touch ? 1 : 0;
+                    }
+                    for (int l = nb; l < end; ++l)
+                    {
+                        const std::size_t k = B.entry[l];
+                        const std::size_t j = std::size_t(B.partner[l]);
+                        const std::size_t pc = mati * nm + std::size_t(GM[std::size_t(G[j])]);
+                        const Vec3 vj = V[j];
+                        const Vec3 wj = W[j];
+                        const Vec3 ht = H[k].tangential;
+                        B.ri[l] = ri;
+                        B.invMi[l] = invMi;
+                        B.invMj[l] = IM[j];
+                        B.vx[l] = vi.x() - vj.x();
+                        B.vy[l] = vi.y() - vj.y();
+                        B.vz[l] = vi.z() - vj.z();
+                        B.wix[l] = wi.x();
+                        B.wiy[l] = wi.y();
+                        B.wiz[l] = wi.z();
+                        B.wjx[l] = wj.x();
+                        B.wjy[l] = wj.y();
+                        B.wjz[l] = wj.z();
+                        if (B.pair[l] != pc)
+                        {
+                            // the lane keeps the constants of its last pair type
+                            const PairConstants& c = PC[pc];
+                            B.pair[l] = pc;
+                            B.eStar[l] = c.eStar;
+                            B.muS[l] = c.muS;
+                            B.muR[l] = c.muR;
+                            B.cn[l] = c.cn;
+                            B.ct[l] = c.ct;
+                            B.tangentialRatio[l] = c.tangentialRatio;
+                        }
+                        B.hx[l] = ht.x();
+                        B.hy[l] = ht.y();
+                        B.hz[l] = ht.z();
+                    }
+                    nb = end;
+                    if (nb == int(cap))
+                    {
+                        flush();
+                    }
                 }
             }
-        }
-        if (nb > 0)
-        {
-            flush();
-        }
-        #pragma omp critical
-        {
-            contacts += myContacts;
-            if (myWorst > worstRatio || (myWorst == worstRatio && myEntry >= 0 && myEntry < worstEntry))
+            if (nb > 0)
             {
-                worstRatio = myWorst;
-                worstEntry = myEntry;
+                flush();
+            }
+            #pragma omp critical
+            {
+                contacts += myContacts;
+                if (myWorst > worstRatio || (myWorst == worstRatio && myEntry >= 0 && myEntry < worstEntry))
+                {
+                    worstRatio = myWorst;
+                    worstEntry = myEntry;
+                }
             }
         }
     }
     stats_.activeContacts = contacts;
 
-    // Gather per particle (deterministic order whatever the thread count),
-    // walls, gravity and body forces.
+    // Walls, then the sums per particle (pairs, walls in their order,
+    // gravity, body and external forces) and the closing kick. The wall
+    // contacts of a thread's particles are collected in batches for the
+    // vectorised law and their results kept in the order (particle, wall).
     const std::size_t nw = walls_.size();
     std::vector<char>& wallOn = wallOnScratch_;
     wallOn.assign(nw, 0);
@@ -887,92 +1128,185 @@ void System::computeForces(double kickHalf, bool advanceHistory)
         wallOn[w] = wallActive(w) ? 1 : 0;
         wallPts[w] = wallPoint(w);
     }
+    if (wallWork_.size() < std::size_t(nThreads_))
+    {
+        wallWork_.resize(std::size_t(nThreads_));
+    }
     const Vec3 gravity = sim_.gravity;
     std::size_t wallContacts = 0;
     double worstWallRatio = 0;
     long worstWallParticle = -1;
+    Vec3* __restrict PV = p_.v.data();
+    Vec3* __restrict PW = p_.omega.data();
+    Vec3* __restrict PF = p_.force.data();
+    Vec3* __restrict PT = p_.torque.data();
+    Vec3* __restrict CF = p_.contactForce.data();
+    const Vec3* __restrict PX = p_.x.data();
+    const Vec3* __restrict EF = p_.externalForce.data();
+    const double* __restrict PR = p_.radius.data();
+    const double* __restrict PM = p_.mass.data();
+    const double* __restrict PIM = p_.invMass.data();
+    const double* __restrict PII = p_.invInertia.data();
+    const char* __restrict FZ = frozen_.data();
+    const std::uint64_t* __restrict WN = wallNear_.data();
+    const int* __restrict PG = p_.group.data();
+    const int* __restrict GM = groupMaterial_.data();
+    const PairConstants* __restrict PC = pairConstants_.data();
     #pragma omp parallel num_threads(nThreads_)
     {
         double myWorst = 0;
         long myParticle = -1;
-        #pragma omp for schedule(static) reduction(+ : wallContacts)
+        WallWork& work = wallWork_[std::size_t(omp_get_thread_num())];
+        work.clear();
+        detail::WallBatch& B = work.batch;
+        int nb = 0;
+        const bool constantTorque = rolling == RollingModel::constantTorque;
+        const auto flush = [&]()
+        {
+            detail::wallContactKernel(B, nb, dt, constantTorque);
+            for (int l = 0; l < nb; ++l)
+            {
+                const std::size_t i = B.particle[l];
+                const std::size_t w = B.wall[l];
+                ContactHistory& h = wallHistory_[w][i];
+                h.tangential = Vec3(B.hx[l], B.hy[l], B.hz[l]);
+                Vec3 m(B.mx[l], B.my[l], B.mz[l]);
+                const double ri = B.r[l];
+                if (rolling == RollingModel::epsd)
+                {
+                    ContactGeometry g;
+                    g.n = Vec3(B.nx[l], B.ny[l], B.nz[l]);
+                    g.overlap = B.overlap[l];
+                    g.omegaRel = Vec3(B.wx[l], B.wy[l], B.wz[l]);
+                    g.iStar = 1.4 * B.mass[l] * ri * ri;
+                    m = epsdRolling(g, PC[B.pair[l]], B.fcn[l], h, dt);
+                }
+                work.particle.push_back(i);
+                work.force.push_back(Vec3(B.fx[l], B.fy[l], B.fz[l]));
+                work.torque.push_back(ri * Vec3(B.ttx[l], B.tty[l], B.ttz[l]) + m);
+                const double ratio = B.overlap[l] / ri;
+                if (ratio > myWorst)
+                {
+                    myWorst = ratio;
+                    myParticle = long(i);
+                }
+            }
+            nb = 0;
+        };
+        #pragma omp for schedule(static) reduction(+ : wallContacts) nowait
         for (std::size_t i = 0; i < n; ++i)
         {
-            // frozen particles need no force (refreshFrozenContactForces)
-            if (frozen_[i])
+            const std::uint64_t near = WN[i];
+            if (FZ[i] || (near == 0 && nw <= 64))
+            {
+                continue;
+            }
+            const int gi = PG[i];
+            const double ri = PR[i];
+            const std::size_t mati = std::size_t(GM[std::size_t(gi)]);
+            for (std::size_t w = 0; w < nw; ++w)
+            {
+                if (w < 64 && ((near >> w) & 1) == 0)
+                {
+                    continue;
+                }
+                ContactHistory& h = wallHistory_[w][i];
+                WallContact wc;
+                if (!wallOn[w] || !wallActsOn_[w][std::size_t(gi)]
+                    || !wallContact(walls_[w], wallPts[w], PX[i], ri, wc))
+                {
+                    if (h.tangential.x() != 0 || h.tangential.y() != 0 || h.tangential.z() != 0
+                        || h.rolling.x() != 0 || h.rolling.y() != 0 || h.rolling.z() != 0)
+                    {
+                        h = ContactHistory();
+                    }
+                    continue;
+                }
+                ++wallContacts;
+                const std::size_t pc = mati * nm + std::size_t(wallMaterial_[w]);
+                B.particle[nb] = i;
+                B.wall[nb] = w;
+                B.nx[nb] = wc.n.x();
+                B.ny[nb] = wc.n.y();
+                B.nz[nb] = wc.n.z();
+                B.overlap[nb] = wc.overlap;
+                B.r[nb] = ri;
+                B.mass[nb] = PM[i];
+                B.vx[nb] = PV[i].x();
+                B.vy[nb] = PV[i].y();
+                B.vz[nb] = PV[i].z();
+                B.vwx[nb] = walls_[w].velocity.x();
+                B.vwy[nb] = walls_[w].velocity.y();
+                B.vwz[nb] = walls_[w].velocity.z();
+                B.wx[nb] = PW[i].x();
+                B.wy[nb] = PW[i].y();
+                B.wz[nb] = PW[i].z();
+                if (B.pair[nb] != pc)
+                {
+                    const PairConstants& c = PC[pc];
+                    B.pair[nb] = pc;
+                    B.eStar[nb] = c.eStar;
+                    B.muS[nb] = c.muS;
+                    B.muR[nb] = c.muR;
+                    B.cn[nb] = c.cn;
+                    B.ct[nb] = c.ct;
+                    B.tangentialRatio[nb] = c.tangentialRatio;
+                }
+                B.hx[nb] = h.tangential.x();
+                B.hy[nb] = h.tangential.y();
+                B.hz[nb] = h.tangential.z();
+                ++nb;
+                if (nb == detail::WallBatch::capacity)
+                {
+                    flush();
+                }
+            }
+        }
+        if (nb > 0)
+        {
+            flush();
+        }
+        // the same static partition of the particles as above
+        std::size_t c = 0;
+        const std::size_t nc = work.particle.size();
+        #pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            // frozen particles need no force (refreshFrozenContactForces);
+            // their sums stay zero
+            if (FZ[i])
             {
                 continue;
             }
             Vec3 f = Vec3::Zero();
             Vec3 t = Vec3::Zero();
-            for (std::size_t k = L.start[i]; k < L.start[i + 1]; ++k)
+            if (direct)
             {
-                f += L.forceI[k];
-                t += L.torqueI[k];
+                // read and cleared for the next evaluation
+                f = AF[i];
+                t = AT[i];
+                AF[i].setZero();
+                AT[i].setZero();
             }
-            for (std::size_t q = L.tStart[i]; q < L.tStart[i + 1]; ++q)
+            if (!direct)
             {
-                f -= L.tForce[q];
-                t += L.tTorque[q];
+                gatherPairForces(i, f, t);
             }
-            const int gi = p_.group[i];
+            for (; c < nc && work.particle[c] == i; ++c)
             {
-                const double ri = p_.radius[i];
-                const std::size_t mati = std::size_t(groupMaterial_[std::size_t(gi)]);
-                for (std::size_t w = 0; w < nw; ++w)
-                {
-                    ContactHistory& h = wallHistory_[w][i];
-                    WallContact wc;
-                    if (!wallOn[w] || !wallActsOn_[w][std::size_t(gi)]
-                        || !wallContact(walls_[w], wallPts[w], p_.x[i], ri, wc))
-                    {
-                        if (h.tangential.x() != 0 || h.tangential.y() != 0 || h.tangential.z() != 0
-                            || h.rolling.x() != 0 || h.rolling.y() != 0 || h.rolling.z() != 0)
-                        {
-                            h = ContactHistory();
-                        }
-                        continue;
-                    }
-                    ++wallContacts;
-                    ContactGeometry g;
-                    g.n = wc.n;
-                    g.overlap = wc.overlap;
-                    g.rStar = ri;
-                    g.mStar = p_.mass[i];
-                    g.vRel = p_.v[i] + (ri * p_.omega[i]).cross(g.n) - walls_[w].velocity;
-                    g.omegaRel = p_.omega[i];
-                    g.iStar = 1.4 * p_.mass[i] * ri * ri;
-                    const PairConstants& c = pairConstants_[mati * nm + std::size_t(wallMaterial_[w])];
-                    const ContactResult res = contactForce(g, c, h, dt);
-                    Vec3 m = Vec3::Zero();
-                    if (rolling == RollingModel::constantTorque)
-                    {
-                        m = constantTorqueRolling(g, c, res.normalElastic);
-                    }
-                    else if (rolling == RollingModel::epsd)
-                    {
-                        m = epsdRolling(g, c, res.normalElastic, h, dt);
-                    }
-                    f += res.force;
-                    t += ri * g.n.cross(res.tangential) + m;
-                    const double ratio = wc.overlap / ri;
-                    if (ratio > myWorst)
-                    {
-                        myWorst = ratio;
-                        myParticle = long(i);
-                    }
-                }
+                f += work.force[c];
+                t += work.torque[c];
             }
-            p_.contactForce[i] = f;
-            const GroupParams& grp = groups_[std::size_t(gi)];
-            const double mi = p_.mass[i];
+            CF[i] = f;
+            const GroupParams& grp = groups_[std::size_t(PG[i])];
+            const double mi = PM[i];
             const Vec3 fTotal = f + mi * gravity + grp.bodyForce - grp.weightFraction * mi * gravity
-                              + p_.externalForce[i];
-            p_.force[i] = fTotal;
-            p_.torque[i] = t;
+                              + EF[i];
+            PF[i] = fTotal;
+            PT[i] = t;
             // second half kick of velocity Verlet (0 when only forces are wanted)
-            p_.v[i] += (kickHalf * p_.invMass[i]) * fTotal;
-            p_.omega[i] += (kickHalf * p_.invInertia[i]) * t;
+            PV[i] += (kickHalf * PIM[i]) * fTotal;
+            PW[i] += (kickHalf * PII[i]) * t;
         }
         #pragma omp critical
         {
@@ -985,6 +1319,7 @@ void System::computeForces(double kickHalf, bool advanceHistory)
         }
     }
     stats_.wallContacts = wallContacts;
+    accClean_ = direct;
 
     if (worstRatio <= overlapLimit && worstWallRatio <= overlapLimit)
     {
@@ -1018,6 +1353,29 @@ void System::computeForces(double kickHalf, bool advanceHistory)
     }
 }
 
+void System::gatherPairForces(std::size_t i, Vec3& f, Vec3& t) const
+{
+    // the order in which one thread adds them as it goes through the entries
+    const NeighbourList& L = *list_;
+    for (std::size_t q = L.tStart[i]; q < L.tSplit[i]; ++q)
+    {
+        const std::size_t k = L.tEntry[q];
+        f -= L.forceI[k];
+        t += L.torqueJ[k];
+    }
+    for (std::size_t k = L.start[i]; k < L.start[i + 1]; ++k)
+    {
+        f += L.forceI[k];
+        t += L.torqueI[k];
+    }
+    for (std::size_t q = L.tSplit[i]; q < L.tStart[i + 1]; ++q)
+    {
+        const std::size_t k = L.tEntry[q];
+        f -= L.forceI[k];
+        t += L.torqueJ[k];
+    }
+}
+
 void System::refreshFrozenContactForces()
 {
     const NeighbourList& L = *list_;
@@ -1034,16 +1392,7 @@ void System::refreshFrozenContactForces()
         }
         Vec3 f = Vec3::Zero();
         Vec3 t = Vec3::Zero();
-        for (std::size_t k = L.start[i]; k < L.start[i + 1]; ++k)
-        {
-            f += L.forceI[k];
-            t += L.torqueI[k];
-        }
-        for (std::size_t q = L.tStart[i]; q < L.tStart[i + 1]; ++q)
-        {
-            f -= L.tForce[q];
-            t += L.tTorque[q];
-        }
+        gatherPairForces(i, f, t);
         p_.contactForce[i] = f;
         p_.force[i] = f;
         p_.torque[i] = t;
@@ -1129,7 +1478,7 @@ void System::compactRemoved()
                 {
                     p_.force[j] += L.forceI[k];
                     p_.contactForce[j] += L.forceI[k];
-                    p_.torque[j] -= L.tTorque[L.tPos[k]];
+                    p_.torque[j] -= L.torqueJ[k];
                 }
             }
         }
@@ -1165,6 +1514,7 @@ void System::compactRemoved()
     {
         compact(h);
     }
+    compact(wallNear_);
     list_->renumber(newIndex, m);
     stats_.neighbourPairs = list_->size();
 }
@@ -1225,29 +1575,44 @@ void System::step(long n)
         int bad = 0;
         int need = 0;
         int leaving = 0;
+        Vec3* __restrict X = p_.x.data();
+        Vec3* __restrict V = p_.v.data();
+        Vec3* __restrict W = p_.omega.data();
+        const Vec3* __restrict F = p_.force.data();
+        const Vec3* __restrict T = p_.torque.data();
+        const Vec3* __restrict XB = xAtBuild_.data();
+        const double* __restrict IM = p_.invMass.data();
+        const double* __restrict II = p_.invInertia.data();
+        const char* __restrict FZ = frozen_.data();
+        const int* __restrict G = p_.group.data();
+        const char* __restrict EG = exitGroup_.data();
+        const bool exits = exit_.enabled;
+        const Vec3 exitPoint = exit_.point;
+        const Vec3 exitNormal = exit_.normal;
         #pragma omp parallel for num_threads(nThreads_) schedule(static) \
             reduction(|| : bad, need, leaving)
         for (std::size_t i = 0; i < np; ++i)
         {
-            if (frozen_[i])
+            if (FZ[i])
             {
                 continue;
             }
-            p_.v[i] += (half * p_.invMass[i]) * p_.force[i];
-            p_.omega[i] += (half * p_.invInertia[i]) * p_.torque[i];
-            const Vec3 x = p_.x[i] + dt * p_.v[i];
-            p_.x[i] = x;
-            if (!x.allFinite() || !p_.v[i].allFinite() || !p_.omega[i].allFinite()
+            const Vec3 v = V[i] + (half * IM[i]) * F[i];
+            const Vec3 w = W[i] + (half * II[i]) * T[i];
+            V[i] = v;
+            W[i] = w;
+            const Vec3 x = X[i] + dt * v;
+            X[i] = x;
+            if (!x.allFinite() || !v.allFinite() || !w.allFinite()
                 || (x.array() < lo.array()).any() || (x.array() > hi.array()).any())
             {
                 bad = 1;
             }
-            if ((x - xAtBuild_[i]).squaredNorm() > lim2)
+            if ((x - XB[i]).squaredNorm() > lim2)
             {
                 need = 1;
             }
-            if (exit_.enabled && exitGroup_[std::size_t(p_.group[i])]
-                && (x - exit_.point).dot(exit_.normal) < 0)
+            if (exits && EG[std::size_t(G[i])] && (x - exitPoint).dot(exitNormal) < 0)
             {
                 leaving = 1;
             }
@@ -1465,7 +1830,9 @@ std::size_t System::memoryBytes() const
     auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
     std::size_t s = b(p_.id) + b(p_.group) + b(p_.radius) + b(p_.mass) + b(p_.invMass)
         + b(p_.invInertia) + b(p_.x) + b(p_.v) + b(p_.omega) + b(p_.force) + b(p_.torque)
-        + b(p_.contactForce) + b(p_.externalForce) + b(xAtBuild_) + b(frozen_);
+        + b(p_.contactForce) + b(p_.externalForce) + b(xAtBuild_) + b(frozen_) + b(wallNear_)
+        + b(accForce_) + b(accTorque_) + b(sortKeys_) + b(sortVec_) + b(sortDouble_) + b(sortInt_)
+        + b(sortId_) + b(sortChar_) + b(sortHist_) + b(newIndexScratch_);
     for (const auto& h : wallHistory_)
     {
         s += b(h);
@@ -1691,6 +2058,7 @@ void System::readCheckpoint(const std::string& path)
         throw IoError(path + ": corrupt checkpoint (array sizes or neighbour indices do not fit together)");
     }
     list_->finishRestore();
+    updateWallNear(false);
     stats_.neighbourPairs = list_->size();
     if (sim_.timeStep > 0)
     {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <vector>
+#include <utility>
 
 namespace dem
 {
@@ -167,6 +168,14 @@ private:
     void applyExits();
     void checkState() const;
     void rebuildNeighbours();
+    /// Sum of the pair forces and torques on particle i from the per-entry
+    /// arrays, added to f and t.
+    void gatherPairForces(std::size_t i, Vec3& f, Vec3& t) const;
+    /// The walls each particle can touch before the next rebuild (from
+    /// xAtBuild_); clearFar: clear the wall history of the others.
+    void updateWallNear(bool clearFar);
+    /// Reorder the particles along a Morton curve (before a rebuild).
+    void sortParticles();
     void compactRemoved();
 
     SimulationParams sim_;
@@ -184,14 +193,30 @@ private:
     Particles p_;
     std::vector<Vec3> xAtBuild_;
     std::vector<std::vector<ContactHistory>> wallHistory_; ///< [wall][particle]
+    std::vector<std::uint64_t> wallNear_;     ///< per particle: bit w, wall w is evaluated
     std::unique_ptr<NeighbourList> list_;
     std::vector<ExitEvent> exits_;
     std::vector<char> removed_;
 
     std::vector<char> frozen_;                ///< per particle
     std::vector<char> wallOnScratch_;
-    std::vector<long> newIndexScratch_;       ///< compactRemoved
+    std::vector<long> newIndexScratch_;       ///< compactRemoved, sortParticles
+    // sortParticles: keys and the gather buffers of each array type
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> sortKeys_;
+    std::vector<Vec3> sortVec_;
+    std::vector<double> sortDouble_;
+    std::vector<int> sortInt_;
+    std::vector<std::int64_t> sortId_;
+    std::vector<char> sortChar_;
+    std::vector<ContactHistory> sortHist_;
     std::vector<Vec3> wallPointScratch_;
+    /// Wall contacts of one thread's particles: the batch for the kernel
+    /// and the results in the order (particle, wall).
+    struct WallWork;
+    std::vector<WallWork> wallWork_;
+    std::vector<Vec3> accForce_;              ///< pair force sums (one thread)
+    std::vector<Vec3> accTorque_;
+    bool accClean_ = false;                   ///< accForce_, accTorque_ all zero
 
     double time_ = 0;
     long step_ = 0;
