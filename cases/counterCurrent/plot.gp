@@ -10,11 +10,11 @@ set multiplot layout 1,3
 set grid
 set key top right
 set xlabel 'superficial gas velocity U0 [m/s]'
-set datafile missing 'nan'
+# 'nan' (no sd of one replicate) is read as NaN: error bars of 0 then
 set title 'percolation velocity (slope of <z>)'
 set ylabel 'v_p [m/s]'
-plot table u 1:4:5 w yerrorlines lw 2 t 'resolved gas', \
-     '' u 1:6:7 w yerrorlines lw 2 dt 2 t 'constant force, same mean f_e'
+plot table u 1:4:($5 == $5 ? $5 : 0) w yerrorlines lw 2 t 'resolved gas', \
+     '' u 1:6:($7 == $7 ? $7 : 0) w yerrorlines lw 2 dt 2 t 'constant force, same mean f_e'
 set title 'dispersion coefficients'
 set ylabel 'D [m^2/s]'
 set logscale y
@@ -25,5 +25,5 @@ set title 'fines that left the bed; f_e of the gas'
 set ylabel 'fraction'
 set yrange [0:1.05]
 plot table u 1:12 w lp lw 2 t 'left, gas', '' u 1:13 w lp lw 2 dt 2 t 'left, force', \
-     '' u 1:2:3 w yerrorlines lw 2 t 'f_e = mean gas force / weight'
+     '' u 1:2:($3 == $3 ? $3 : 0) w yerrorlines lw 2 t 'f_e = mean gas force / weight'
 unset multiplot
