@@ -83,6 +83,9 @@ expectError boxInsideOut \
 expectError unknownRollingModel \
     's/^\( *rollingModel *\)none;/\1rolling;/' 'rollingModel' \
     "Unknown rolling model 'rolling'" "valid: none, constantTorque, epsd"
+expectError negativeSpatialSort \
+    's/^\( *rollingModel *none;\)/\1 spatialSortFrom -5;/' 'spatialSortFrom' \
+    "simulation.spatialSortFrom = -5" "valid: >= 0"
 expectError unknownTopLevel \
     's/^gas *off;/gaz off;/' 'gaz' \
     "Unknown keyword 'gaz' in demProperties"
