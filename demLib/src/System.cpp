@@ -947,58 +947,75 @@ void System::computeForces(double kickHalf, bool advanceHistory)
             const auto flush = [&]()
             {
                 detail::contactKernel(B, nb, dt, constantTorque);
-                for (int l = 0; l < nb; ++l)
+                // locals: through the closure every access would reload
+                // the captured pointers after each store
+                const detail::ContactBatch& b = B;
+                const int count = nb;
+                const double step = dt;
+                const bool epsd = rolling == RollingModel::epsd;
+                const bool sums = direct;
+                ContactHistory* const hist = H;
+                Vec3* const fi = FI;
+                Vec3* const tiOut = TI;
+                Vec3* const tjOut = TJ;
+                Vec3* const af = AF;
+                Vec3* const at = AT;
+                double worst = myWorst;
+                long worstEntry = myEntry;
+                for (int l = 0; l < count; ++l)
                 {
-                    const std::size_t k = B.entry[l];
-                    ContactHistory& h = H[k];
-                    h.tangential = Vec3(B.hx[l], B.hy[l], B.hz[l]);
-                    Vec3 m(B.mx[l], B.my[l], B.mz[l]);
-                    const double ri = B.ri[l];
-                    const double rj = B.rj[l];
-                    if (rolling == RollingModel::epsd)
+                    const std::size_t k = b.entry[l];
+                    ContactHistory& h = hist[k];
+                    h.tangential = Vec3(b.hx[l], b.hy[l], b.hz[l]);
+                    Vec3 m(b.mx[l], b.my[l], b.mz[l]);
+                    const double ri = b.ri[l];
+                    const double rj = b.rj[l];
+                    if (epsd)
                     {
                         ContactGeometry g;
-                        g.n = Vec3(B.nx[l], B.ny[l], B.nz[l]);
-                        g.overlap = B.overlap[l];
-                        g.omegaRel = Vec3(B.wix[l] - B.wjx[l], B.wiy[l] - B.wjy[l], B.wiz[l] - B.wjz[l]);
-                        const double invMi = B.invMi[l];
-                        const double invMj = B.invMj[l];
+                        g.n = Vec3(b.nx[l], b.ny[l], b.nz[l]);
+                        g.overlap = b.overlap[l];
+                        g.omegaRel = Vec3(b.wix[l] - b.wjx[l], b.wiy[l] - b.wjy[l], b.wiz[l] - b.wjz[l]);
+                        const double invMi = b.invMi[l];
+                        const double invMj = b.invMj[l];
                         g.iStar = 1.0 / (invMi / (1.4 * ri * ri) + invMj / (1.4 * rj * rj));
                         PairConstants c;
-                        c.muR = B.muR[l];
-                        c.etaR = PC[B.pair[l]].etaR;
-                        m = epsdRolling(g, c, B.fcn[l], h, dt);
+                        c.muR = b.muR[l];
+                        c.etaR = PC[b.pair[l]].etaR;
+                        m = epsdRolling(g, c, b.fcn[l], h, step);
                     }
-                    const Vec3 tanTorque(B.ttx[l], B.tty[l], B.ttz[l]);
-                    const Vec3 f(B.fx[l], B.fy[l], B.fz[l]);
+                    const Vec3 tanTorque(b.ttx[l], b.tty[l], b.ttz[l]);
+                    const Vec3 f(b.fx[l], b.fy[l], b.fz[l]);
                     const Vec3 ti = ri * tanTorque + m;
                     const Vec3 tj = rj * tanTorque - m;
-                    FI[k] = f;
-                    TI[k] = ti;
-                    TJ[k] = tj;
-                    if (direct)
+                    fi[k] = f;
+                    tiOut[k] = ti;
+                    tjOut[k] = tj;
+                    if (sums)
                     {
                         // frozen particles (inverse mass 0) need no sum
-                        if (B.invMi[l] != 0)
+                        if (b.invMi[l] != 0)
                         {
-                            const std::size_t i = std::size_t(B.self[l]);
-                            AF[i] += f;
-                            AT[i] += ti;
+                            const std::size_t i = std::size_t(b.self[l]);
+                            af[i] += f;
+                            at[i] += ti;
                         }
-                        if (B.invMj[l] != 0)
+                        if (b.invMj[l] != 0)
                         {
-                            const std::size_t j = std::size_t(B.partner[l]);
-                            AF[j] -= f;
-                            AT[j] += tj;
+                            const std::size_t j = std::size_t(b.partner[l]);
+                            af[j] -= f;
+                            at[j] += tj;
                         }
                     }
-                    if (B.ratio[l] > myWorst)
+                    if (b.ratio[l] > worst)
                     {
-                        myWorst = B.ratio[l];
-                        myEntry = long(k);
+                        worst = b.ratio[l];
+                        worstEntry = long(k);
                     }
                 }
-                myContacts += std::size_t(nb);
+                myWorst = worst;
+                myEntry = worstEntry;
+                myContacts += std::size_t(count);
                 nb = 0;
             };
             #pragma omp for schedule(dynamic, 256) nowait
