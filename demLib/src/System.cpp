@@ -883,7 +883,7 @@ Vec3 System::wallPoint(std::size_t w) const
     return walls_[w].point + walls_[w].velocity * time_;
 }
 
-void System::computeForces(double kickHalf, bool advanceHistory)
+void System::computeForces(double kickHalf, bool advanceHistory, bool record)
 {
     const std::size_t n = p_.size();
     const std::size_t nm = materials_.size();
@@ -907,6 +907,12 @@ void System::computeForces(double kickHalf, bool advanceHistory)
     // (the transposed entries of the rows before its own, its own, those of
     // the rows after), so the sums are the same bit for bit.
     const bool direct = nThreads_ == 1;
+    // The per-entry results are needed by the gather (two threads), and
+    // after the step by a removal (exits) and the frozen particles' output
+    // forces (refreshFrozenContactForces): kept when recorded; entries that
+    // separated while they were not kept are cleared when they are again.
+    const bool keep = record || !direct;
+    const bool refresh = keep && !entriesValid_;
     if (direct && !(accClean_ && accForce_.size() == n))
     {
         accForce_.assign(n, Vec3::Zero());
@@ -988,9 +994,12 @@ void System::computeForces(double kickHalf, bool advanceHistory)
                     const Vec3 f(b.fx[l], b.fy[l], b.fz[l]);
                     const Vec3 ti = ri * tanTorque + m;
                     const Vec3 tj = rj * tanTorque - m;
-                    fi[k] = f;
-                    tiOut[k] = ti;
-                    tjOut[k] = tj;
+                    if (keep)
+                    {
+                        fi[k] = f;
+                        tiOut[k] = ti;
+                        tjOut[k] = tj;
+                    }
                     if (sums)
                     {
                         // frozen particles (inverse mass 0) need no sum
@@ -1052,17 +1061,20 @@ void System::computeForces(double kickHalf, bool advanceHistory)
                         const double rs = ri + rj;
                         const double dist2 = d.squaredNorm();
                         const bool touch = dist2 < rs * rs;
-                        if (!touch & (TOUCH[k] != 0))
+                        if ((!touch) & ((TOUCH[k] != 0) | refresh))
                         {
-                            // separation: written once (most pairs of the list never touch)
+                            // separation: written once (most pairs of the list
+                            // never touch); the history of a pair already apart is zero
                             H[k] = ContactHistory();
-                            FI[k].setZero();
-                            TI[k].setZero();
-                            TJ[k].setZero();
+                            if (keep)
+                            {
+                                FI[k].setZero();
+                                TI[k].setZero();
+                                TJ[k].setZero();
+                            }
                         }
                         TOUCH[k] = touch ? 1 : 0;
                         B.entry[end] = k;
-                        B.self[end] = int(i);
                         B.partner[end] = int(j);
                         B.dx[end] = d.x();
                         B.dy[end] = d.y();
@@ -1079,6 +1091,7 @@ void System::computeForces(double kickHalf, bool advanceHistory)
                         const Vec3 vj = V[j];
                         const Vec3 wj = W[j];
                         const Vec3 ht = H[k].tangential;
+                        B.self[l] = int(i);
                         B.ri[l] = ri;
                         B.invMi[l] = invMi;
                         B.invMj[l] = IM[j];
@@ -1130,6 +1143,7 @@ void System::computeForces(double kickHalf, bool advanceHistory)
         }
     }
     stats_.activeContacts = contacts;
+    entriesValid_ = keep;
 
     // Walls, then the sums per particle (pairs, walls in their order,
     // gravity, body and external forces) and the closing kick. The wall
@@ -1644,7 +1658,9 @@ void System::step(long n)
         {
             rebuildNeighbours();
         }
-        computeForces(half, true);
+        // the last step of the call and a step with exits keep the
+        // per-entry results (what is read after it)
+        computeForces(half, true, s + 1 == n || leaving);
         // exits after the closing kick: the event has the velocity at its time
         if (leaving)
         {

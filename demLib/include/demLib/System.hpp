@@ -163,7 +163,8 @@ private:
     /// Forces and torques at the current state; kickHalf > 0 also applies
     /// the closing half kick of velocity Verlet (dt/2). Without
     /// advanceHistory the contact springs are not loaded (a refresh).
-    void computeForces(double kickHalf, bool advanceHistory);
+    /// record: keep the per-entry results (always with two threads).
+    void computeForces(double kickHalf, bool advanceHistory, bool record = true);
     void wallForces();
     void applyExits();
     void checkState() const;
@@ -216,6 +217,7 @@ private:
     std::vector<WallWork> wallWork_;
     std::vector<Vec3> accForce_;              ///< pair force sums (one thread)
     std::vector<Vec3> accTorque_;
+    bool entriesValid_ = false;               ///< per-entry results of the last evaluation kept
     bool accClean_ = false;                   ///< accForce_, accTorque_ all zero
 
     double time_ = 0;
