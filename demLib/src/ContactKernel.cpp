@@ -17,6 +17,26 @@ namespace detail
 #define DEMLIB_KERNEL_CLONES
 #endif
 
+/// The selects of the kernels are evaluated on both sides in the vector
+/// lanes (e.g. 0/0 in a lane whose result is thrown away). Under
+/// floating-point trapping (OpenFOAM's FOAM_SIGFPE) that would kill the run:
+/// the SSE/AVX exceptions are masked while a kernel runs and the caller's
+/// control and status word is restored on return, so neither traps nor flags
+/// of discarded lanes leak out. A NaN that is kept still reaches the
+/// System's guards.
+struct MaskedFpExceptions
+{
+#ifdef DEMLIB_HAVE_MXCSR
+    const unsigned int callerCsr = _mm_getcsr();
+    MaskedFpExceptions() { _mm_setcsr(callerCsr | 0x1F80u); }
+    ~MaskedFpExceptions() { _mm_setcsr(callerCsr); }
+#else
+    MaskedFpExceptions() {}
+#endif
+    MaskedFpExceptions(const MaskedFpExceptions&) = delete;
+    MaskedFpExceptions& operator=(const MaskedFpExceptions&) = delete;
+};
+
 /// The law of one contact (lane l of batch b) from its geometry: unit
 /// normal n (from i to the partner), overlap, effective radius and mass,
 /// velocity of the contact point of i relative to the partner's (vr) and
@@ -145,16 +165,7 @@ template<class Batch>
 DEMLIB_KERNEL_CLONES
 void contactKernel(ContactBatch& b, int count, double dt, bool constantTorque)
 {
-#ifdef DEMLIB_HAVE_MXCSR
-    // The selects below are evaluated on both sides in the vector lanes (e.g.
-    // 0/0 in the lane whose result is thrown away). Under floating-point
-    // trapping (OpenFOAM's FOAM_SIGFPE) that would kill the run: mask the
-    // SSE/AVX exceptions here and restore the caller's control and status
-    // word on return, so neither traps nor flags of discarded lanes leak out.
-    // A NaN that is kept still reaches the System's guards.
-    const unsigned int callerCsr = _mm_getcsr();
-    _mm_setcsr(callerCsr | 0x1F80u);
-#endif
+    const MaskedFpExceptions masked;
     #pragma omp simd
     for (int l = 0; l < count; ++l)
     {
@@ -187,9 +198,6 @@ void contactKernel(ContactBatch& b, int count, double dt, bool constantTorque)
         b.overlap[l] = overlap;
         b.ratio[l] = overlap / (ri < rj ? ri : rj);
     }
-#ifdef DEMLIB_HAVE_MXCSR
-    _mm_setcsr(callerCsr);
-#endif
 }
 
 
@@ -199,10 +207,7 @@ void contactKernel(ContactBatch& b, int count, double dt, bool constantTorque)
 DEMLIB_KERNEL_CLONES
 void wallContactKernel(WallBatch& b, int count, double dt, bool constantTorque)
 {
-#ifdef DEMLIB_HAVE_MXCSR
-    const unsigned int callerCsr = _mm_getcsr();
-    _mm_setcsr(callerCsr | 0x1F80u);
-#endif
+    const MaskedFpExceptions masked;
     #pragma omp simd
     for (int l = 0; l < count; ++l)
     {
@@ -219,9 +224,6 @@ void wallContactKernel(WallBatch& b, int count, double dt, bool constantTorque)
         contactLaw(b, l, dt, constantTorque, nx, ny, nz, b.overlap[l], r, b.mass[l], vrx, vry, vrz,
                    b.wx[l], b.wy[l], b.wz[l]);
     }
-#ifdef DEMLIB_HAVE_MXCSR
-    _mm_setcsr(callerCsr);
-#endif
 }
 
 } // namespace detail

@@ -90,6 +90,24 @@ struct WallBatch
 /// The law for lanes [0, count) of a wall batch (as contactKernel).
 void wallContactKernel(WallBatch& b, int count, double dt, bool constantTorque);
 
+/// Lane l of a batch takes the constants of pair type pc; a lane keeps
+/// them while its pair type does not change.
+template<class Batch, class Constants>
+inline void setLaneConstants(Batch& b, int l, std::size_t pc, const Constants* table)
+{
+    if (b.pair[l] != pc)
+    {
+        const Constants& c = table[pc];
+        b.pair[l] = pc;
+        b.eStar[l] = c.eStar;
+        b.muS[l] = c.muS;
+        b.muR[l] = c.muR;
+        b.cn[l] = c.cn;
+        b.ct[l] = c.ct;
+        b.tangentialRatio[l] = c.tangentialRatio;
+    }
+}
+
 /// Evaluate lanes [0, count) of b with time step dt (0: no spring loading);
 /// constantTorque: also the constant-torque rolling resistance (else m = 0).
 void contactKernel(ContactBatch& b, int count, double dt, bool constantTorque);

@@ -1104,18 +1104,7 @@ void System::computeForces(double kickHalf, bool advanceHistory, bool record)
                         B.wjx[l] = wj.x();
                         B.wjy[l] = wj.y();
                         B.wjz[l] = wj.z();
-                        if (B.pair[l] != pc)
-                        {
-                            // the lane keeps the constants of its last pair type
-                            const PairConstants& c = PC[pc];
-                            B.pair[l] = pc;
-                            B.eStar[l] = c.eStar;
-                            B.muS[l] = c.muS;
-                            B.muR[l] = c.muR;
-                            B.cn[l] = c.cn;
-                            B.ct[l] = c.ct;
-                            B.tangentialRatio[l] = c.tangentialRatio;
-                        }
+                        detail::setLaneConstants(B, l, pc, PC);
                         B.hx[l] = ht.x();
                         B.hy[l] = ht.y();
                         B.hz[l] = ht.z();
@@ -1272,17 +1261,7 @@ void System::computeForces(double kickHalf, bool advanceHistory, bool record)
                 B.wx[nb] = PW[i].x();
                 B.wy[nb] = PW[i].y();
                 B.wz[nb] = PW[i].z();
-                if (B.pair[nb] != pc)
-                {
-                    const PairConstants& c = PC[pc];
-                    B.pair[nb] = pc;
-                    B.eStar[nb] = c.eStar;
-                    B.muS[nb] = c.muS;
-                    B.muR[nb] = c.muR;
-                    B.cn[nb] = c.cn;
-                    B.ct[nb] = c.ct;
-                    B.tangentialRatio[nb] = c.tangentialRatio;
-                }
+                detail::setLaneConstants(B, nb, pc, PC);
                 B.hx[nb] = h.tangential.x();
                 B.hy[nb] = h.tangential.y();
                 B.hz[nb] = h.tangential.z();
