@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -243,6 +244,32 @@ inline double stickingTangentialRestitution(double poissonRatio, bool totalForm,
 inline double hertzEnergy(double eStar, double rStar, double overlap)
 {
     return overlap > 0 ? 0.4 * hertzStiffness(eStar, rStar) * std::pow(overlap, 2.5) : 0.0;
+}
+
+/// A column of radius 4 cm of soft frictional glass (E = 1e7 Pa, mu_s 0.4,
+/// mu_r 0.5 mm, cn = ct = 0.3): packing 8-12 mm held by a sieve at z = 0,
+/// fines of 2 mm that leave through an exit plane at z = -0.02 m; no
+/// particles yet.
+inline std::unique_ptr<dem::System> sievedColumn(const dem::SimulationParams& sim)
+{
+    dem::GroupParams packing = group("packing", "glass", 0);
+    packing.diameterMin = 0.008;
+    packing.diameterMax = 0.012;
+    dem::WallParams column;
+    column.name = "column";
+    column.type = dem::WallType::cylinder;
+    column.material = "glass";
+    column.radius = 0.04;
+    auto sieve = plane("sieve", "glass", Vec3::Zero(), Vec3(0, 0, 1));
+    sieve.groups = {"packing"};
+    dem::ExitParams exit;
+    exit.enabled = true;
+    exit.point = Vec3(0, 0, -0.02);
+    exit.groups = {"fines"};
+    return std::make_unique<dem::System>(
+        sim, std::vector<dem::MaterialParams>{material("glass", 1e7, 0.3, 2500, 0.4, 5e-4, 0.3)},
+        std::vector<dem::GroupParams>{packing, group("fines", "glass", 0.002)},
+        std::vector<dem::WallParams>{sieve, column}, exit);
 }
 
 } // namespace demTest

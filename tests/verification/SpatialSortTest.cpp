@@ -36,24 +36,7 @@ std::unique_ptr<dem::System> pack(long sortFrom, int threads)
     // the fines' impacts on this soft glass reach 0.25 of their radius now
     // and then (a guard, not the subject here)
     sim.maxOverlapFraction = 0.5;
-    dem::GroupParams packing = demTest::group("packing", "glass", 0);
-    packing.diameterMin = 0.008;
-    packing.diameterMax = dMax;
-    dem::WallParams column;
-    column.name = "column";
-    column.type = dem::WallType::cylinder;
-    column.material = "glass";
-    column.radius = 0.04;
-    auto sieve = demTest::plane("sieve", "glass", Vec3::Zero(), Vec3(0, 0, 1));
-    sieve.groups = {"packing"};
-    dem::ExitParams exit;
-    exit.enabled = true;
-    exit.point = Vec3(0, 0, -0.02);
-    exit.groups = {"fines"};
-    auto s = std::make_unique<dem::System>(
-        sim, std::vector<dem::MaterialParams>{demTest::material("glass", 1e7, 0.3, 2500, 0.4, 5e-4, 0.3)},
-        std::vector<dem::GroupParams>{packing, demTest::group("fines", "glass", 0.002)},
-        std::vector<dem::WallParams>{sieve, column}, exit);
+    auto s = demTest::sievedColumn(sim);
     dem::InsertionParams ins;
     ins.group = "packing";
     ins.count = 300;
