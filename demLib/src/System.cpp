@@ -883,7 +883,73 @@ Vec3 System::wallPoint(std::size_t w) const
     return walls_[w].point + walls_[w].velocity * time_;
 }
 
-void System::computeForces(double kickHalf, bool advanceHistory, bool record)
+struct System::DriftFlags
+{
+    int bad = 0;     ///< a particle non-finite or out of the domain
+    int need = 0;    ///< a particle moved half the skin since the last build
+    int leaving = 0; ///< a particle crossed the exit
+};
+
+struct System::KickDrift
+{
+    const Vec3* XB;
+    const double* IM;
+    const double* II;
+    const int* G;
+    const char* EG;
+    bool exits;
+    Vec3 exitPoint;
+    Vec3 exitNormal;
+    Vec3 lo;
+    Vec3 hi;
+    double dt;
+    double half;
+    double lim2;
+
+    /// Particle i (not frozen) with velocity v, spin w, position x, under
+    /// force f and torque t of the last evaluation.
+    [[gnu::always_inline]] inline void operator()(std::size_t i, Vec3& v, Vec3& w, Vec3& x,
+        const Vec3& f, const Vec3& t, int& bad, int& need, int& leaving) const
+    {
+        v = v + (half * IM[i]) * f;
+        w = w + (half * II[i]) * t;
+        x = x + dt * v;
+        if (!x.allFinite() || !v.allFinite() || !w.allFinite()
+            || (x.array() < lo.array()).any() || (x.array() > hi.array()).any())
+        {
+            bad = 1;
+        }
+        if ((x - XB[i]).squaredNorm() > lim2)
+        {
+            need = 1;
+        }
+        if (exits && EG[std::size_t(G[i])] && (x - exitPoint).dot(exitNormal) < 0)
+        {
+            leaving = 1;
+        }
+    }
+};
+
+System::KickDrift System::kickDrift()
+{
+    KickDrift k;
+    k.XB = xAtBuild_.data();
+    k.IM = p_.invMass.data();
+    k.II = p_.invInertia.data();
+    k.G = p_.group.data();
+    k.EG = exitGroup_.data();
+    k.exits = exit_.enabled;
+    k.exitPoint = exit_.point;
+    k.exitNormal = exit_.normal;
+    k.lo = sim_.domainMin;
+    k.hi = sim_.domainMax;
+    k.dt = dt_;
+    k.half = 0.5 * dt_;
+    k.lim2 = 0.25 * skin_ * skin_;
+    return k;
+}
+
+bool System::computeForces(double kickHalf, bool advanceHistory, bool record, DriftFlags* next)
 {
     const std::size_t n = p_.size();
     const std::size_t nm = materials_.size();
@@ -1161,7 +1227,7 @@ void System::computeForces(double kickHalf, bool advanceHistory, bool record)
     Vec3* __restrict PF = p_.force.data();
     Vec3* __restrict PT = p_.torque.data();
     Vec3* __restrict CF = p_.contactForce.data();
-    const Vec3* __restrict PX = p_.x.data();
+    Vec3* __restrict PX = p_.x.data();
     const Vec3* __restrict EF = p_.externalForce.data();
     const double* __restrict PR = p_.radius.data();
     const double* __restrict PM = p_.mass.data();
@@ -1172,6 +1238,10 @@ void System::computeForces(double kickHalf, bool advanceHistory, bool record)
     const int* __restrict PG = p_.group.data();
     const int* __restrict GM = groupMaterial_.data();
     const PairConstants* __restrict PC = pairConstants_.data();
+    const KickDrift kd = kickDrift();
+    int bad = 0;
+    int need = 0;
+    int leaving = 0;
     #pragma omp parallel num_threads(nThreads_)
     {
         double myWorst = 0;
@@ -1276,10 +1346,24 @@ void System::computeForces(double kickHalf, bool advanceHistory, bool record)
         {
             flush();
         }
+        #pragma omp critical
+        {
+            if (myWorst > worstWallRatio
+                || (myWorst == worstWallRatio && myParticle >= 0 && myParticle < worstWallParticle))
+            {
+                worstWallRatio = myWorst;
+                worstWallParticle = myParticle;
+            }
+        }
+        // every overlap is known: the next step's drift is done in this pass
+        // when the evaluation does not fail
+        #pragma omp barrier
+        const bool drift = next != nullptr && worstRatio <= overlapLimit
+                        && worstWallRatio <= overlapLimit;
         // the same static partition of the particles as above
         std::size_t c = 0;
         const std::size_t nc = work.particle.size();
-        #pragma omp for schedule(static)
+        #pragma omp for schedule(static) reduction(|| : bad, need, leaving)
         for (std::size_t i = 0; i < n; ++i)
         {
             // frozen particles need no force (refreshFrozenContactForces);
@@ -1307,7 +1391,10 @@ void System::computeForces(double kickHalf, bool advanceHistory, bool record)
                 f += work.force[c];
                 t += work.torque[c];
             }
-            CF[i] = f;
+            if (record)
+            {
+                CF[i] = f;
+            }
             const GroupParams& grp = groups_[std::size_t(PG[i])];
             const double mi = PM[i];
             const Vec3 fTotal = f + mi * gravity + grp.bodyForce - grp.weightFraction * mi * gravity
@@ -1315,25 +1402,31 @@ void System::computeForces(double kickHalf, bool advanceHistory, bool record)
             PF[i] = fTotal;
             PT[i] = t;
             // second half kick of velocity Verlet (0 when only forces are wanted)
-            PV[i] += (kickHalf * PIM[i]) * fTotal;
-            PW[i] += (kickHalf * PII[i]) * t;
-        }
-        #pragma omp critical
-        {
-            if (myWorst > worstWallRatio
-                || (myWorst == worstWallRatio && myParticle >= 0 && myParticle < worstWallParticle))
+            Vec3 v = PV[i] + (kickHalf * PIM[i]) * fTotal;
+            Vec3 w = PW[i] + (kickHalf * PII[i]) * t;
+            if (drift)
             {
-                worstWallRatio = myWorst;
-                worstWallParticle = myParticle;
+                Vec3 x = PX[i];
+                kd(i, v, w, x, fTotal, t, bad, need, leaving);
+                PX[i] = x;
             }
+            PV[i] = v;
+            PW[i] = w;
         }
     }
     stats_.wallContacts = wallContacts;
     accClean_ = direct;
+    const bool fused = next != nullptr && worstRatio <= overlapLimit && worstWallRatio <= overlapLimit;
+    if (fused)
+    {
+        next->bad = bad;
+        next->need = need;
+        next->leaving = leaving;
+    }
 
     if (worstRatio <= overlapLimit && worstWallRatio <= overlapLimit)
     {
-        return;
+        return fused;
     }
     const std::string cause = " Likely cause: time step too large for the contact stiffness"
         " (dt = " + fmt(dt_) + " s, Rayleigh time of the smallest mobile particle "
@@ -1361,6 +1454,7 @@ void System::computeForces(double kickHalf, bool advanceHistory, bool record)
             + " s is " + fmt(worstWallRatio) + " of its radius, beyond maxOverlapFraction "
             + fmt(overlapLimit) + " (position " + fmt(p_.x[i]) + ")." + cause);
     }
+    return false;
 }
 
 void System::gatherPairForces(std::size_t i, Vec3& f, Vec3& t) const
@@ -1573,73 +1667,64 @@ void System::checkState() const
 void System::step(long n)
 {
     ensureInitialised();
-    const double lim2 = 0.25 * skin_ * skin_;
-    const Vec3 lo = sim_.domainMin;
-    const Vec3 hi = sim_.domainMax;
+    // The opening kick and drift of a step are done in the closing pass of
+    // the step before (same operations, one pass over the particles less)
+    // unless that step ends the call, has exits or fails.
+    DriftFlags flags;
+    bool moved = false;
     for (long s = 0; s < n; ++s)
     {
         const double dt = dt_;
         const double half = 0.5 * dt;
-        const std::size_t np = p_.size();
-        // kick, drift, and in the same pass: state check, rebuild and exit tests
-        int bad = 0;
-        int need = 0;
-        int leaving = 0;
-        Vec3* __restrict X = p_.x.data();
-        Vec3* __restrict V = p_.v.data();
-        Vec3* __restrict W = p_.omega.data();
-        const Vec3* __restrict F = p_.force.data();
-        const Vec3* __restrict T = p_.torque.data();
-        const Vec3* __restrict XB = xAtBuild_.data();
-        const double* __restrict IM = p_.invMass.data();
-        const double* __restrict II = p_.invInertia.data();
-        const char* __restrict FZ = frozen_.data();
-        const int* __restrict G = p_.group.data();
-        const char* __restrict EG = exitGroup_.data();
-        const bool exits = exit_.enabled;
-        const Vec3 exitPoint = exit_.point;
-        const Vec3 exitNormal = exit_.normal;
-        #pragma omp parallel for num_threads(nThreads_) schedule(static) \
-            reduction(|| : bad, need, leaving)
-        for (std::size_t i = 0; i < np; ++i)
+        if (!moved)
         {
-            if (FZ[i])
+            // kick, drift, and in the same pass: state check, rebuild and exit tests
+            const std::size_t np = p_.size();
+            const KickDrift kd = kickDrift();
+            Vec3* __restrict X = p_.x.data();
+            Vec3* __restrict V = p_.v.data();
+            Vec3* __restrict W = p_.omega.data();
+            const Vec3* __restrict F = p_.force.data();
+            const Vec3* __restrict T = p_.torque.data();
+            const char* __restrict FZ = frozen_.data();
+            int bad = 0;
+            int need = 0;
+            int leaving = 0;
+            #pragma omp parallel for num_threads(nThreads_) schedule(static) \
+                reduction(|| : bad, need, leaving)
+            for (std::size_t i = 0; i < np; ++i)
             {
-                continue;
+                if (FZ[i])
+                {
+                    continue;
+                }
+                Vec3 v = V[i];
+                Vec3 w = W[i];
+                Vec3 x = X[i];
+                kd(i, v, w, x, F[i], T[i], bad, need, leaving);
+                V[i] = v;
+                W[i] = w;
+                X[i] = x;
             }
-            const Vec3 v = V[i] + (half * IM[i]) * F[i];
-            const Vec3 w = W[i] + (half * II[i]) * T[i];
-            V[i] = v;
-            W[i] = w;
-            const Vec3 x = X[i] + dt * v;
-            X[i] = x;
-            if (!x.allFinite() || !v.allFinite() || !w.allFinite()
-                || (x.array() < lo.array()).any() || (x.array() > hi.array()).any())
-            {
-                bad = 1;
-            }
-            if ((x - XB[i]).squaredNorm() > lim2)
-            {
-                need = 1;
-            }
-            if (exits && EG[std::size_t(G[i])] && (x - exitPoint).dot(exitNormal) < 0)
-            {
-                leaving = 1;
-            }
+            flags.bad = bad;
+            flags.need = need;
+            flags.leaving = leaving;
         }
+        const int leaving = flags.leaving;
         time_ += dt;
         ++step_;
-        if (bad)
+        if (flags.bad)
         {
             checkState();
         }
-        if (need)
+        if (flags.need)
         {
             rebuildNeighbours();
         }
         // the last step of the call and a step with exits keep the
         // per-entry results (what is read after it)
-        computeForces(half, true, s + 1 == n || leaving);
+        const bool last = s + 1 == n;
+        moved = computeForces(half, true, last || leaving, (last || leaving) ? nullptr : &flags);
         // exits after the closing kick: the event has the velocity at its time
         if (leaving)
         {

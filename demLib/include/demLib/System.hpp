@@ -164,7 +164,16 @@ private:
     /// the closing half kick of velocity Verlet (dt/2). Without
     /// advanceHistory the contact springs are not loaded (a refresh).
     /// record: keep the per-entry results (always with two threads).
-    void computeForces(double kickHalf, bool advanceHistory, bool record = true);
+    /// next (not null): the opening kick and drift of the next step are
+    /// done in the pass of the closing kick, with their tests in *next,
+    /// unless the evaluation fails (then false is returned, nothing moved).
+    struct DriftFlags;
+    /// The opening half kick and the drift of one particle with the tests
+    /// of the step (the state's arrays at the time of the call).
+    struct KickDrift;
+    KickDrift kickDrift();
+    bool computeForces(double kickHalf, bool advanceHistory, bool record = true,
+                       DriftFlags* next = nullptr);
     void wallForces();
     void applyExits();
     void checkState() const;
