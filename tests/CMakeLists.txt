@@ -47,6 +47,7 @@ percolationTest(sieveTest verification verification/SieveTest.cpp)
 percolationTest(threadIndependenceTest verification verification/ThreadIndependenceTest.cpp PROCESSORS 2)
 percolationTest(spatialSortTest verification verification/SpatialSortTest.cpp PROCESSORS 2)
 percolationTest(floatingPointTrapTest unit unit/FloatingPointTrapTest.cpp)
+percolationTest(guardTest unit unit/GuardTest.cpp)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/coupled/CMakeLists.txt)
     add_subdirectory(coupled)
