@@ -42,8 +42,14 @@ struct MaskedFpExceptions
 /// velocity of the contact point of i relative to the partner's (vr) and
 /// relative spin (o). Writes the tangential history, the force on i, n x Ft,
 /// the constant-torque rolling torque and |Fcn| of lane l.
-template<class Batch>
-[[gnu::always_inline]] inline void contactLaw(Batch& b, int l, double dt, bool constantTorque,
+///
+/// exact false (the vector pass): sqrt(1 + eps) of a history turned by more
+/// than eps = 1e-4 in one step (not seen in the benchmark scenes) is left
+/// out; such a lane keeps its history and returns true, and is evaluated
+/// again with exact true. Every lane then holds the operations of the
+/// scalar law.
+template<bool exact, class Batch>
+[[gnu::always_inline]] inline bool contactLaw(Batch& b, int l, double dt, bool constantTorque,
     double nx, double ny, double nz, double overlap, double rStar, double mStar,
     double vrx, double vry, double vrz, double ox, double oy, double oz)
 {
@@ -70,10 +76,16 @@ template<class Batch>
     const double plen2 = px * px + py * py + pz * pz;
     const double eps = hn * hn / (plen2 == 0.0 ? 1.0 : plen2);
     const double series = 1.0 + eps * (0.5 - 0.125 * eps);
-    const double root = std::sqrt(1.0 + eps);
-    const double scale = eps < 1e-4 ? series : root;
+    const bool small = eps < 1e-4;
+    double scale = series;
+    if constexpr (exact)
+    {
+        const double root = std::sqrt(1.0 + eps);
+        scale = small ? series : root;
+    }
     const bool keep = hn == 0.0;
     const bool zero = plen2 == 0.0;
+    const bool rare = !exact & !small & !keep & !zero;
     const double psx = px * scale;
     const double psy = py * scale;
     const double psz = pz * scale;
@@ -129,9 +141,9 @@ template<class Batch>
     dtx = cleared ? 0.0 : (slid ? kx : dtx);
     dty = cleared ? 0.0 : (slid ? ky : dty);
     dtz = cleared ? 0.0 : (slid ? kz : dtz);
-    b.hx[l] = dtx;
-    b.hy[l] = dty;
-    b.hz[l] = dtz;
+    b.hx[l] = rare ? hx : dtx;
+    b.hy[l] = rare ? hy : dty;
+    b.hz[l] = rare ? hz : dtz;
 
     b.fx[l] = -fn * nx + ftx;
     b.fy[l] = -fn * ny + fty;
@@ -157,11 +169,46 @@ template<class Batch>
     b.mz[l] = rolls ? rmz : 0.0;
 
     b.fcn[l] = fcn;
+    return rare;
 }
 
 // The operations below are those of contactForce, rotateIntoTangentPlane and
 // constantTorqueRolling (ContactLaw.hpp), written per component in the order
 // Eigen evaluates them ((x + y) + z for dot products and squared norms).
+template<bool exact>
+[[gnu::always_inline]] inline bool pairLane(ContactBatch& b, int l, double dt, bool constantTorque)
+{
+    // geometry
+    const double ri = b.ri[l];
+    const double rj = b.rj[l];
+    const double rs = ri + rj;
+    const double dist = std::sqrt(b.dist2[l]);
+    const double invDist = 1.0 / dist;
+    const double nx = b.dx[l] * invDist;
+    const double ny = b.dy[l] * invDist;
+    const double nz = b.dz[l] * invDist;
+    const double overlap = rs - dist;
+    const double rStar = ri * rj / rs;
+    const double mStar = 1.0 / (b.invMi[l] + b.invMj[l]);
+    const double cx = ri * b.wix[l] + rj * b.wjx[l];
+    const double cy = ri * b.wiy[l] + rj * b.wjy[l];
+    const double cz = ri * b.wiz[l] + rj * b.wjz[l];
+    const double vrx = b.vx[l] + (cy * nz - cz * ny);
+    const double vry = b.vy[l] + (cz * nx - cx * nz);
+    const double vrz = b.vz[l] + (cx * ny - cy * nx);
+
+    const double ox = b.wix[l] - b.wjx[l];
+    const double oy = b.wiy[l] - b.wjy[l];
+    const double oz = b.wiz[l] - b.wjz[l];
+    const bool rare = contactLaw<exact>(b, l, dt, constantTorque, nx, ny, nz, overlap, rStar, mStar,
+                                        vrx, vry, vrz, ox, oy, oz);
+    b.nx[l] = nx;
+    b.ny[l] = ny;
+    b.nz[l] = nz;
+    b.overlap[l] = overlap;
+    return rare;
+}
+
 DEMLIB_KERNEL_CLONES
 void contactKernel(ContactBatch& b, int count, double dt, bool constantTorque)
 {
@@ -169,34 +216,22 @@ void contactKernel(ContactBatch& b, int count, double dt, bool constantTorque)
     #pragma omp simd
     for (int l = 0; l < count; ++l)
     {
-        // geometry
-        const double ri = b.ri[l];
-        const double rj = b.rj[l];
-        const double rs = ri + rj;
-        const double dist = std::sqrt(b.dist2[l]);
-        const double invDist = 1.0 / dist;
-        const double nx = b.dx[l] * invDist;
-        const double ny = b.dy[l] * invDist;
-        const double nz = b.dz[l] * invDist;
-        const double overlap = rs - dist;
-        const double rStar = ri * rj / rs;
-        const double mStar = 1.0 / (b.invMi[l] + b.invMj[l]);
-        const double cx = ri * b.wix[l] + rj * b.wjx[l];
-        const double cy = ri * b.wiy[l] + rj * b.wjy[l];
-        const double cz = ri * b.wiz[l] + rj * b.wjz[l];
-        const double vrx = b.vx[l] + (cy * nz - cz * ny);
-        const double vry = b.vy[l] + (cz * nx - cx * nz);
-        const double vrz = b.vz[l] + (cx * ny - cy * nx);
-
-        const double ox = b.wix[l] - b.wjx[l];
-        const double oy = b.wiy[l] - b.wjy[l];
-        const double oz = b.wiz[l] - b.wjz[l];
-        contactLaw(b, l, dt, constantTorque, nx, ny, nz, overlap, rStar, mStar, vrx, vry, vrz, ox, oy, oz);
-        b.nx[l] = nx;
-        b.ny[l] = ny;
-        b.nz[l] = nz;
-        b.overlap[l] = overlap;
-        b.ratio[l] = overlap / (ri < rj ? ri : rj);
+        b.rare[l] = pairLane<false>(b, l, dt, constantTorque) ? 1.0 : 0.0;
+    }
+    double any = 0;
+    for (int l = 0; l < count; ++l)
+    {
+        any = b.rare[l] > any ? b.rare[l] : any;
+    }
+    if (any != 0.0)
+    {
+        for (int l = 0; l < count; ++l)
+        {
+            if (b.rare[l] != 0.0)
+            {
+                pairLane<true>(b, l, dt, constantTorque);
+            }
+        }
     }
 }
 
@@ -204,12 +239,9 @@ void contactKernel(ContactBatch& b, int count, double dt, bool constantTorque)
 // A sphere on a wall: the operations of the particle-wall branch of
 // System::computeForces (contactForce with R* = r, m* = m, the contact
 // point's velocity v + (r omega) x n - v_wall, relative spin omega).
-DEMLIB_KERNEL_CLONES
-void wallContactKernel(WallBatch& b, int count, double dt, bool constantTorque)
+template<bool exact>
+[[gnu::always_inline]] inline bool wallLane(WallBatch& b, int l, double dt, bool constantTorque)
 {
-    const MaskedFpExceptions masked;
-    #pragma omp simd
-    for (int l = 0; l < count; ++l)
     {
         const double nx = b.nx[l];
         const double ny = b.ny[l];
@@ -221,8 +253,34 @@ void wallContactKernel(WallBatch& b, int count, double dt, bool constantTorque)
         const double vrx = (b.vx[l] + (cy * nz - cz * ny)) - b.vwx[l];
         const double vry = (b.vy[l] + (cz * nx - cx * nz)) - b.vwy[l];
         const double vrz = (b.vz[l] + (cx * ny - cy * nx)) - b.vwz[l];
-        contactLaw(b, l, dt, constantTorque, nx, ny, nz, b.overlap[l], r, b.mass[l], vrx, vry, vrz,
-                   b.wx[l], b.wy[l], b.wz[l]);
+        return contactLaw<exact>(b, l, dt, constantTorque, nx, ny, nz, b.overlap[l], r, b.mass[l],
+                                 vrx, vry, vrz, b.wx[l], b.wy[l], b.wz[l]);
+    }
+}
+
+DEMLIB_KERNEL_CLONES
+void wallContactKernel(WallBatch& b, int count, double dt, bool constantTorque)
+{
+    const MaskedFpExceptions masked;
+    #pragma omp simd
+    for (int l = 0; l < count; ++l)
+    {
+        b.rare[l] = wallLane<false>(b, l, dt, constantTorque) ? 1.0 : 0.0;
+    }
+    double any = 0;
+    for (int l = 0; l < count; ++l)
+    {
+        any = b.rare[l] > any ? b.rare[l] : any;
+    }
+    if (any != 0.0)
+    {
+        for (int l = 0; l < count; ++l)
+        {
+            if (b.rare[l] != 0.0)
+            {
+                wallLane<true>(b, l, dt, constantTorque);
+            }
+        }
     }
 }
 

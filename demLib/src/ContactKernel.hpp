@@ -41,7 +41,8 @@ struct ContactBatch
     // pair constants
     alignas(64) double eStar[capacity], muS[capacity], muR[capacity], cn[capacity], ct[capacity],
         tangentialRatio[capacity];
-    // tangential history, updated in place
+    // tangential history, updated in place (a lane evaluated again keeps
+    // its input until then)
     alignas(64) double hx[capacity], hy[capacity], hz[capacity];
 
     // outputs
@@ -49,7 +50,7 @@ struct ContactBatch
     alignas(64) double ttx[capacity], tty[capacity], ttz[capacity]; ///< n x Ft
     alignas(64) double mx[capacity], my[capacity], mz[capacity];    ///< rolling torque on i (constant torque)
     alignas(64) double nx[capacity], ny[capacity], nz[capacity], overlap[capacity], fcn[capacity];
-    alignas(64) double ratio[capacity];                             ///< overlap / min(ri, rj)
+    alignas(64) double rare[capacity]; ///< 1: lane evaluated again by the scalar law (work space)
 };
 
 /// Sphere-wall contacts, geometry given (n from the particle to the wall).
@@ -85,6 +86,7 @@ struct WallBatch
     alignas(64) double ttx[capacity], tty[capacity], ttz[capacity];
     alignas(64) double mx[capacity], my[capacity], mz[capacity];
     alignas(64) double fcn[capacity];
+    alignas(64) double rare[capacity]; ///< work space (as in ContactBatch)
 };
 
 /// The law for lanes [0, count) of a wall batch (as contactKernel).

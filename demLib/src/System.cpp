@@ -962,6 +962,11 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
     std::size_t contacts = 0;
     double worstRatio = 0;
     long worstEntry = -1;
+    // The overlaps are compared with the limit with a margin, without a
+    // division; only when one comes close is the largest overlap / smaller
+    // radius found (worstPairOverlap).
+    const double suspectFraction = overlapLimit * (1.0 - 1e-9);
+    bool anySuspect = false;
     if (L.batches.size() < std::size_t(nThreads_))
     {
         L.batches.resize(std::size_t(nThreads_));
@@ -1010,8 +1015,7 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
         Vec3* __restrict TJ = L.torqueJ.data();
         #pragma omp parallel num_threads(nThreads_)
         {
-            double myWorst = 0;
-            long myEntry = -1;
+            bool mySuspect = false;
             std::size_t myContacts = 0;
             detail::ContactBatch& B = L.batches[std::size_t(omp_get_thread_num())];
             int nb = 0;
@@ -1032,8 +1036,7 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
                 Vec3* const tjOut = TJ;
                 Vec3* const af = AF;
                 Vec3* const at = AT;
-                double worst = myWorst;
-                long worstEntry = myEntry;
+                bool suspect = mySuspect;
                 for (int l = 0; l < count; ++l)
                 {
                     const std::size_t k = b.entry[l];
@@ -1082,14 +1085,9 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
                             at[j] += tj;
                         }
                     }
-                    if (b.ratio[l] > worst)
-                    {
-                        worst = b.ratio[l];
-                        worstEntry = long(k);
-                    }
+                    suspect |= b.overlap[l] > suspectFraction * (ri < rj ? ri : rj);
                 }
-                myWorst = worst;
-                myEntry = worstEntry;
+                mySuspect = suspect;
                 myContacts += std::size_t(count);
                 nb = 0;
             };
@@ -1189,13 +1187,13 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
             #pragma omp critical
             {
                 contacts += myContacts;
-                if (myWorst > worstRatio || (myWorst == worstRatio && myEntry >= 0 && myEntry < worstEntry))
-                {
-                    worstRatio = myWorst;
-                    worstEntry = myEntry;
-                }
+                anySuspect = anySuspect || mySuspect;
             }
         }
+    }
+    if (anySuspect)
+    {
+        worstPairOverlap(worstRatio, worstEntry);
     }
     stats_.activeContacts = contacts;
     entriesValid_ = keep;
@@ -1455,6 +1453,37 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
             + fmt(overlapLimit) + " (position " + fmt(p_.x[i]) + ")." + cause);
     }
     return false;
+}
+
+void System::worstPairOverlap(double& worstRatio, long& worstEntry) const
+{
+    // the largest overlap / smaller radius of the pairs in contact and its
+    // first entry, from the geometry as the contact kernel computes it
+    const NeighbourList& L = *list_;
+    worstRatio = 0;
+    worstEntry = -1;
+    for (std::size_t i = 0; i + 1 < L.start.size(); ++i)
+    {
+        for (std::size_t k = L.start[i]; k < L.start[i + 1]; ++k)
+        {
+            const std::size_t j = std::size_t(L.nbr[k]);
+            const Vec3 d = p_.x[j] - p_.x[i];
+            const double ri = p_.radius[i];
+            const double rj = p_.radius[j];
+            const double rs = ri + rj;
+            const double dist2 = d.squaredNorm();
+            if (!(dist2 < rs * rs))
+            {
+                continue;
+            }
+            const double ratio = (rs - std::sqrt(dist2)) / (ri < rj ? ri : rj);
+            if (ratio > worstRatio)
+            {
+                worstRatio = ratio;
+                worstEntry = long(k);
+            }
+        }
+    }
 }
 
 void System::gatherPairForces(std::size_t i, Vec3& f, Vec3& t) const

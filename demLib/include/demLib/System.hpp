@@ -181,6 +181,8 @@ private:
     /// Sum of the pair forces and torques on particle i from the per-entry
     /// arrays, added to f and t.
     void gatherPairForces(std::size_t i, Vec3& f, Vec3& t) const;
+    /// Largest overlap / smaller radius of the pairs in contact and its entry.
+    void worstPairOverlap(double& worstRatio, long& worstEntry) const;
     /// The walls each particle can touch before the next rebuild (from
     /// xAtBuild_); clearFar: clear the wall history of the others.
     void updateWallNear(bool clearFar);
