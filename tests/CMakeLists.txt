@@ -48,6 +48,7 @@ percolationTest(threadIndependenceTest verification verification/ThreadIndepende
 percolationTest(spatialSortTest verification verification/SpatialSortTest.cpp PROCESSORS 2)
 percolationTest(floatingPointTrapTest unit unit/FloatingPointTrapTest.cpp)
 percolationTest(guardTest unit unit/GuardTest.cpp)
+percolationTest(contactKernelTest unit unit/ContactKernelTest.cpp)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/coupled/CMakeLists.txt)
     add_subdirectory(coupled)
