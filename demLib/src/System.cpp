@@ -563,6 +563,7 @@ std::int64_t System::addParticle(int group, double diameter, const Vec3& x, cons
     p_.externalForce.push_back(Vec3::Zero());
     xAtBuild_.push_back(x);
     wallNear_.push_back(~std::uint64_t(0));
+    guardNear_.push_back(1);
     frozen_.push_back(g.frozen ? 1 : 0);
     for (auto& h : wallHistory_)
     {
@@ -871,6 +872,22 @@ void System::updateWallNear(bool clearFar)
         }
         wallNear_[i] = near;
     }
+
+    // The domain's bounds and the exit: within a skin at the build (twice
+    // what a particle moves before the next rebuild, so a margin for the
+    // round-off) the tests are done every step, farther only at a rebuild.
+    guardNear_.resize(n);
+    const Vec3 lo = sim_.domainMin;
+    const Vec3 hi = sim_.domainMax;
+    const double margin = skin_ + 1e-9 * (hi - lo).norm();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Vec3& x = xAtBuild_[i];
+        const bool nearBox = !((x.array() - lo.array() > margin).all() && (hi.array() - x.array() > margin).all());
+        const bool nearExit = exit_.enabled && exitGroup_[std::size_t(p_.group[i])]
+                           && !((x - exit_.point).dot(exit_.normal) > margin * exit_.normal.norm());
+        guardNear_[i] = (nearBox || nearExit) ? 1 : 0;
+    }
 }
 
 bool System::wallActive(std::size_t w) const
@@ -893,6 +910,7 @@ struct System::DriftFlags
 struct System::KickDrift
 {
     const Vec3* XB;
+    const char* GN;
     const double* IM;
     const double* II;
     const int* G;
@@ -914,14 +932,29 @@ struct System::KickDrift
         v = v + (half * IM[i]) * f;
         w = w + (half * II[i]) * t;
         x = x + dt * v;
+        // A rebuild is needed beyond half the skin, and for a state that is
+        // not a number (a velocity that is not makes the position not one;
+        // the spin enters through 0 * its sum): System::stepTests then does
+        // the exact tests below for every particle. Without a rebuild only
+        // the particles within a skin of the domain's bounds or of the exit
+        // at the build can reach them.
+        const double ws = (w.x() + w.y()) + w.z();
+        const double moved2 = (x - XB[i]).squaredNorm() + 0.0 * ws;
+        need |= int(!(moved2 <= lim2));
+        if (GN[i])
+        {
+            exact(i, x, v, w, bad, leaving);
+        }
+    }
+
+    /// The tests of the domain, the state and the exit.
+    [[gnu::always_inline]] inline void exact(std::size_t i, const Vec3& x, const Vec3& v, const Vec3& w,
+                                             int& bad, int& leaving) const
+    {
         if (!x.allFinite() || !v.allFinite() || !w.allFinite()
             || (x.array() < lo.array()).any() || (x.array() > hi.array()).any())
         {
             bad = 1;
-        }
-        if ((x - XB[i]).squaredNorm() > lim2)
-        {
-            need = 1;
         }
         if (exits && EG[std::size_t(G[i])] && (x - exitPoint).dot(exitNormal) < 0)
         {
@@ -934,6 +967,7 @@ System::KickDrift System::kickDrift()
 {
     KickDrift k;
     k.XB = xAtBuild_.data();
+    k.GN = guardNear_.data();
     k.IM = p_.invMass.data();
     k.II = p_.invInertia.data();
     k.G = p_.group.data();
@@ -947,6 +981,24 @@ System::KickDrift System::kickDrift()
     k.half = 0.5 * dt_;
     k.lim2 = 0.25 * skin_ * skin_;
     return k;
+}
+
+void System::stepTests(DriftFlags& flags) const
+{
+    KickDrift kd = const_cast<System*>(this)->kickDrift();
+    const std::size_t n = p_.size();
+    int bad = flags.bad;
+    int leaving = flags.leaving;
+    #pragma omp parallel for num_threads(nThreads_) schedule(static) reduction(|| : bad, leaving)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!frozen_[i])
+        {
+            kd.exact(i, p_.x[i], p_.v[i], p_.omega[i], bad, leaving);
+        }
+    }
+    flags.bad = bad;
+    flags.leaving = leaving;
 }
 
 bool System::computeForces(double kickHalf, bool advanceHistory, bool record, DriftFlags* next)
@@ -1242,6 +1294,7 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
     int leaving = 0;
     #pragma omp parallel num_threads(nThreads_)
     {
+        const KickDrift kdl = kd; // in registers (not re-read after each store)
         double myWorst = 0;
         long myParticle = -1;
         WallWork& work = wallWork_[std::size_t(omp_get_thread_num())];
@@ -1405,7 +1458,7 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
             if (drift)
             {
                 Vec3 x = PX[i];
-                kd(i, v, w, x, fTotal, t, bad, need, leaving);
+                kdl(i, v, w, x, fTotal, t, bad, need, leaving);
                 PX[i] = x;
             }
             PV[i] = v;
@@ -1648,6 +1701,7 @@ void System::compactRemoved()
         compact(h);
     }
     compact(wallNear_);
+    compact(guardNear_);
     list_->renumber(newIndex, m);
     stats_.neighbourPairs = list_->size();
 }
@@ -1738,6 +1792,10 @@ void System::step(long n)
             flags.bad = bad;
             flags.need = need;
             flags.leaving = leaving;
+        }
+        if (flags.need)
+        {
+            stepTests(flags);
         }
         const int leaving = flags.leaving;
         time_ += dt;
@@ -1956,7 +2014,7 @@ std::size_t System::memoryBytes() const
     auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
     std::size_t s = b(p_.id) + b(p_.group) + b(p_.radius) + b(p_.mass) + b(p_.invMass)
         + b(p_.invInertia) + b(p_.x) + b(p_.v) + b(p_.omega) + b(p_.force) + b(p_.torque)
-        + b(p_.contactForce) + b(p_.externalForce) + b(xAtBuild_) + b(frozen_) + b(wallNear_)
+        + b(p_.contactForce) + b(p_.externalForce) + b(xAtBuild_) + b(frozen_) + b(wallNear_) + b(guardNear_)
         + b(accForce_) + b(accTorque_) + b(sortKeys_) + b(sortVec_) + b(sortDouble_) + b(sortInt_)
         + b(sortId_) + b(sortChar_) + b(sortHist_) + b(newIndexScratch_);
     for (const auto& h : wallHistory_)

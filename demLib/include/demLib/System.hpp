@@ -172,6 +172,9 @@ private:
     /// of the step (the state's arrays at the time of the call).
     struct KickDrift;
     KickDrift kickDrift();
+    /// The exact per-step tests of the domain, the state and the exit for
+    /// every particle (after a drift that needs a rebuild).
+    void stepTests(DriftFlags& flags) const;
     bool computeForces(double kickHalf, bool advanceHistory, bool record = true,
                        DriftFlags* next = nullptr);
     void wallForces();
@@ -206,6 +209,9 @@ private:
     std::vector<Vec3> xAtBuild_;
     std::vector<std::vector<ContactHistory>> wallHistory_; ///< [wall][particle]
     std::vector<std::uint64_t> wallNear_;     ///< per particle: bit w, wall w is evaluated
+    /// per particle: within a skin of the domain's bounds or of the exit
+    /// (at the last build), so tested for them every step (KickDrift)
+    std::vector<char> guardNear_;
     std::unique_ptr<NeighbourList> list_;
     std::vector<ExitEvent> exits_;
     std::vector<char> removed_;
