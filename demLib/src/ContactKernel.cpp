@@ -210,13 +210,18 @@ template<bool exact>
 }
 
 DEMLIB_KERNEL_CLONES
-void contactKernel(ContactBatch& b, int count, double dt, bool constantTorque)
+bool contactKernel(ContactBatch& b, int count, double dt, bool constantTorque, double overlapFraction)
 {
     const MaskedFpExceptions masked;
-    #pragma omp simd
+    double excess = -1;
+    #pragma omp simd reduction(max : excess)
     for (int l = 0; l < count; ++l)
     {
         b.rare[l] = pairLane<false>(b, l, dt, constantTorque) ? 1.0 : 0.0;
+        const double ri = b.ri[l];
+        const double rj = b.rj[l];
+        const double e = b.overlap[l] - overlapFraction * (ri < rj ? ri : rj);
+        excess = e > excess ? e : excess;
     }
     double any = 0;
     for (int l = 0; l < count; ++l)
@@ -233,6 +238,7 @@ void contactKernel(ContactBatch& b, int count, double dt, bool constantTorque)
             }
         }
     }
+    return excess > 0;
 }
 
 

@@ -112,7 +112,8 @@ inline void setLaneConstants(Batch& b, int l, std::size_t pc, const Constants* t
 
 /// Evaluate lanes [0, count) of b with time step dt (0: no spring loading);
 /// constantTorque: also the constant-torque rolling resistance (else m = 0).
-void contactKernel(ContactBatch& b, int count, double dt, bool constantTorque);
+/// Returns whether a lane's overlap exceeds overlapFraction * min(ri, rj).
+bool contactKernel(ContactBatch& b, int count, double dt, bool constantTorque, double overlapFraction);
 
 } // namespace detail
 } // namespace dem

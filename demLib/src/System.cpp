@@ -1005,6 +1005,7 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
 {
     const std::size_t n = p_.size();
     const std::size_t nm = materials_.size();
+    const bool single = nm == 1;
     // a refresh (no step taken) evaluates the laws without loading the springs
     const double dt = advanceHistory ? dt_ : 0.0;
     const RollingModel rolling = sim_.rollingModel;
@@ -1074,7 +1075,7 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
             const bool constantTorque = rolling == RollingModel::constantTorque;
             const auto flush = [&]()
             {
-                detail::contactKernel(B, nb, dt, constantTorque);
+                const bool suspect = detail::contactKernel(B, nb, dt, constantTorque, suspectFraction);
                 // locals: through the closure every access would reload
                 // the captured pointers after each store
                 const detail::ContactBatch& b = B;
@@ -1088,7 +1089,6 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
                 Vec3* const tjOut = TJ;
                 Vec3* const af = AF;
                 Vec3* const at = AT;
-                bool suspect = mySuspect;
                 for (int l = 0; l < count; ++l)
                 {
                     const std::size_t k = b.entry[l];
@@ -1137,9 +1137,8 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
                             at[j] += tj;
                         }
                     }
-                    suspect |= b.overlap[l] > suspectFraction * (ri < rj ? ri : rj);
                 }
-                mySuspect = suspect;
+                mySuspect = mySuspect || suspect;
                 myContacts += std::size_t(count);
                 nb = 0;
             };
@@ -1203,7 +1202,8 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
                     {
                         const std::size_t k = B.entry[l];
                         const std::size_t j = std::size_t(B.partner[l]);
-                        const std::size_t pc = mati * nm + std::size_t(GM[std::size_t(G[j])]);
+                        // one material (the usual case): no look-up of the partner's
+                        const std::size_t pc = single ? 0 : mati * nm + std::size_t(GM[std::size_t(G[j])]);
                         const Vec3 vj = V[j];
                         const Vec3 wj = W[j];
                         const Vec3 ht = H[k].tangential;

@@ -4,13 +4,15 @@
 // the same order, so the results must be equal exactly, in every regime
 // (sticking, sliding, clipped by Coulomb, no history, a history turned far
 // out of the tangent plane, which the kernel's vector pass leaves to a
-// scalar re-evaluation).
+// scalar re-evaluation); and its report of an overlap beyond a fraction of
+// the smaller radius (the guard's prefilter).
 #include "../../demLib/src/ContactKernel.hpp"
 
 #include "demLib/ContactLaw.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -32,6 +34,8 @@ struct Regimes
     int sliding = 0;
     int sticking = 0;
     int clipped = 0;
+    int beyond = 0;  ///< batches with an overlap beyond the guard's fraction
+    int within = 0;
 };
 
 void checkBatch(std::mt19937_64& rng, int count, bool constantTorque, Regimes& seen)
@@ -98,7 +102,10 @@ void checkBatch(std::mt19937_64& rng, int count, bool constantTorque, Regimes& s
         b.hz[l] = h.z();
     }
     const double dt = 1e-6;
-    dem::detail::contactKernel(b, count, dt, constantTorque);
+    // some batches all within the fraction (overlaps are below 0.22 of the smaller radius)
+    const double fraction = u(rng) < 0.3 ? 0.25 : 0.02 + 0.04 * u(rng);
+    const bool suspect = dem::detail::contactKernel(b, count, dt, constantTorque, fraction);
+    bool beyond = false;
 
     for (int l = 0; l < count; ++l)
     {
@@ -138,6 +145,7 @@ void checkBatch(std::mt19937_64& rng, int count, bool constantTorque, Regimes& s
         EXPECT_EQ(b.mz[l], m.z()) << "lane " << l;
         EXPECT_EQ(b.fcn[l], r.normalElastic) << "lane " << l;
         EXPECT_EQ(b.overlap[l], g.overlap) << "lane " << l;
+        beyond = beyond || g.overlap > fraction * std::min(ri, rj);
 
         // which regime the lane was in (from the scalar law's inputs)
         const double hn = h0[l].dot(g.n);
@@ -161,6 +169,9 @@ void checkBatch(std::mt19937_64& rng, int count, bool constantTorque, Regimes& s
             }
         }
     }
+    // the kernel's report of an overlap beyond the fraction of the smaller radius
+    EXPECT_EQ(suspect, beyond);
+    (beyond ? seen.beyond : seen.within) += 1;
 }
 
 TEST(ContactKernel, everyLaneEqualsTheScalarLawExactly)
@@ -182,6 +193,8 @@ TEST(ContactKernel, everyLaneEqualsTheScalarLawExactly)
     EXPECT_GT(seen.sliding, 100);
     EXPECT_GT(seen.sticking, 100);
     EXPECT_GT(seen.clipped, 10);
+    EXPECT_GT(seen.beyond, 10);
+    EXPECT_GT(seen.within, 10);
 }
 
 } // namespace
