@@ -1322,9 +1322,21 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
                     g.iStar = 1.4 * B.mass[l] * ri * ri;
                     m = epsdRolling(g, PC[B.pair[l]], B.fcn[l], h, dt);
                 }
-                work.particle.push_back(i);
-                work.force.push_back(Vec3(B.fx[l], B.fy[l], B.fz[l]));
-                work.torque.push_back(ri * Vec3(B.ttx[l], B.tty[l], B.ttz[l]) + m);
+                const Vec3 wf(B.fx[l], B.fy[l], B.fz[l]);
+                const Vec3 wt = ri * Vec3(B.ttx[l], B.tty[l], B.ttz[l]) + m;
+                if (direct)
+                {
+                    // after the pair forces, in the order of the walls (as the
+                    // sums below add the kept results)
+                    AF[i] += wf;
+                    AT[i] += wt;
+                }
+                else
+                {
+                    work.particle.push_back(i);
+                    work.force.push_back(wf);
+                    work.torque.push_back(wt);
+                }
                 const double ratio = B.overlap[l] / ri;
                 if (ratio > myWorst)
                 {
