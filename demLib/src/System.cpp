@@ -9,6 +9,7 @@
 #include <map>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 #include <fstream>
 #include <omp.h>
 #include <sstream>
@@ -1072,6 +1073,14 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
             std::size_t myContacts = 0;
             detail::ContactBatch& B = L.batches[std::size_t(omp_get_thread_num())];
             int nb = 0;
+            if (single)
+            {
+                // one material: every lane holds the constants of pair type 0
+                for (int l = 0; l < detail::ContactBatch::capacity; ++l)
+                {
+                    detail::setLaneConstants(B, l, 0, PC);
+                }
+            }
             const bool constantTorque = rolling == RollingModel::constantTorque;
             const auto flush = [&]()
             {
@@ -1081,62 +1090,91 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
                 const detail::ContactBatch& b = B;
                 const int count = nb;
                 const double step = dt;
-                const bool epsd = rolling == RollingModel::epsd;
-                const bool sums = direct;
                 ContactHistory* const hist = H;
                 Vec3* const fi = FI;
                 Vec3* const tiOut = TI;
                 Vec3* const tjOut = TJ;
                 Vec3* const af = AF;
                 Vec3* const at = AT;
-                for (int l = 0; l < count; ++l)
+                // the loop for given (epsd, keep, sums); the usual case, one
+                // thread with constant torque between recorded steps, without
+                // the tests of the others
+                const auto writeBack = [&](auto epsdCase, auto keepCase, auto sumsCase)
                 {
-                    const std::size_t k = b.entry[l];
-                    ContactHistory& h = hist[k];
-                    h.tangential = Vec3(b.hx[l], b.hy[l], b.hz[l]);
-                    Vec3 m(b.mx[l], b.my[l], b.mz[l]);
-                    const double ri = b.ri[l];
-                    const double rj = b.rj[l];
-                    if (epsd)
+                    constexpr bool withEpsd = decltype(epsdCase)::value;
+                    constexpr bool keeping = decltype(keepCase)::value;
+                    constexpr bool summing = decltype(sumsCase)::value;
+                    for (int l = 0; l < count; ++l)
                     {
-                        ContactGeometry g;
-                        g.n = Vec3(b.nx[l], b.ny[l], b.nz[l]);
-                        g.overlap = b.overlap[l];
-                        g.omegaRel = Vec3(b.wix[l] - b.wjx[l], b.wiy[l] - b.wjy[l], b.wiz[l] - b.wjz[l]);
-                        const double invMi = b.invMi[l];
-                        const double invMj = b.invMj[l];
-                        g.iStar = 1.0 / (invMi / (1.4 * ri * ri) + invMj / (1.4 * rj * rj));
-                        PairConstants c;
-                        c.muR = b.muR[l];
-                        c.etaR = PC[b.pair[l]].etaR;
-                        m = epsdRolling(g, c, b.fcn[l], h, step);
+                        const std::size_t k = b.entry[l];
+                        ContactHistory& h = hist[k];
+                        h.tangential = Vec3(b.hx[l], b.hy[l], b.hz[l]);
+                        Vec3 m(b.mx[l], b.my[l], b.mz[l]);
+                        const double ri = b.ri[l];
+                        const double rj = b.rj[l];
+                        if constexpr (withEpsd)
+                        {
+                            ContactGeometry g;
+                            g.n = Vec3(b.nx[l], b.ny[l], b.nz[l]);
+                            g.overlap = b.overlap[l];
+                            g.omegaRel = Vec3(b.wix[l] - b.wjx[l], b.wiy[l] - b.wjy[l], b.wiz[l] - b.wjz[l]);
+                            const double invMi = b.invMi[l];
+                            const double invMj = b.invMj[l];
+                            g.iStar = 1.0 / (invMi / (1.4 * ri * ri) + invMj / (1.4 * rj * rj));
+                            PairConstants c;
+                            c.muR = b.muR[l];
+                            c.etaR = PC[b.pair[l]].etaR;
+                            m = epsdRolling(g, c, b.fcn[l], h, step);
+                        }
+                        const Vec3 tanTorque(b.ttx[l], b.tty[l], b.ttz[l]);
+                        const Vec3 f(b.fx[l], b.fy[l], b.fz[l]);
+                        const Vec3 ti = ri * tanTorque + m;
+                        const Vec3 tj = rj * tanTorque - m;
+                        if constexpr (keeping)
+                        {
+                            fi[k] = f;
+                            tiOut[k] = ti;
+                            tjOut[k] = tj;
+                        }
+                        if constexpr (summing)
+                        {
+                            // frozen particles (inverse mass 0) need no sum
+                            if (b.invMi[l] != 0)
+                            {
+                                const std::size_t i = std::size_t(b.self[l]);
+                                af[i] += f;
+                                at[i] += ti;
+                            }
+                            if (b.invMj[l] != 0)
+                            {
+                                const std::size_t j = std::size_t(b.partner[l]);
+                                af[j] -= f;
+                                at[j] += tj;
+                            }
+                        }
                     }
-                    const Vec3 tanTorque(b.ttx[l], b.tty[l], b.ttz[l]);
-                    const Vec3 f(b.fx[l], b.fy[l], b.fz[l]);
-                    const Vec3 ti = ri * tanTorque + m;
-                    const Vec3 tj = rj * tanTorque - m;
+                };
+                using yes = std::true_type;
+                using no = std::false_type;
+                const bool epsdNow = rolling == RollingModel::epsd;
+                if (!epsdNow && !keep && direct)
+                {
+                    writeBack(no(), no(), yes());
+                }
+                else if (epsdNow)
+                {
                     if (keep)
                     {
-                        fi[k] = f;
-                        tiOut[k] = ti;
-                        tjOut[k] = tj;
+                        direct ? writeBack(yes(), yes(), yes()) : writeBack(yes(), yes(), no());
                     }
-                    if (sums)
+                    else
                     {
-                        // frozen particles (inverse mass 0) need no sum
-                        if (b.invMi[l] != 0)
-                        {
-                            const std::size_t i = std::size_t(b.self[l]);
-                            af[i] += f;
-                            at[i] += ti;
-                        }
-                        if (b.invMj[l] != 0)
-                        {
-                            const std::size_t j = std::size_t(b.partner[l]);
-                            af[j] -= f;
-                            at[j] += tj;
-                        }
+                        writeBack(yes(), no(), yes());
                     }
+                }
+                else
+                {
+                    direct ? writeBack(no(), yes(), yes()) : writeBack(no(), yes(), no());
                 }
                 mySuspect = mySuspect || suspect;
                 myContacts += std::size_t(count);
@@ -1198,29 +1236,34 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
                         B.rj[end] = rj;
                         end += touch ? 1 : 0;
                     }
+                    if (!single)
+                    {
+                        for (int l = nb; l < end; ++l)
+                        {
+                            const std::size_t j = std::size_t(B.partner[l]);
+                            detail::setLaneConstants(B, l, mati * nm + std::size_t(GM[std::size_t(G[j])]), PC);
+                        }
+                    }
                     for (int l = nb; l < end; ++l)
                     {
                         const std::size_t k = B.entry[l];
                         const std::size_t j = std::size_t(B.partner[l]);
-                        // one material (the usual case): no look-up of the partner's
-                        const std::size_t pc = single ? 0 : mati * nm + std::size_t(GM[std::size_t(G[j])]);
-                        const Vec3 vj = V[j];
+                        const Vec3 dv = vi - V[j];
                         const Vec3 wj = W[j];
                         const Vec3 ht = H[k].tangential;
                         B.self[l] = int(i);
                         B.ri[l] = ri;
                         B.invMi[l] = invMi;
                         B.invMj[l] = IM[j];
-                        B.vx[l] = vi.x() - vj.x();
-                        B.vy[l] = vi.y() - vj.y();
-                        B.vz[l] = vi.z() - vj.z();
+                        B.vx[l] = dv.x();
+                        B.vy[l] = dv.y();
+                        B.vz[l] = dv.z();
                         B.wix[l] = wi.x();
                         B.wiy[l] = wi.y();
                         B.wiz[l] = wi.z();
                         B.wjx[l] = wj.x();
                         B.wjy[l] = wj.y();
                         B.wjz[l] = wj.z();
-                        detail::setLaneConstants(B, l, pc, PC);
                         B.hx[l] = ht.x();
                         B.hy[l] = ht.y();
                         B.hz[l] = ht.z();
