@@ -3,5 +3,10 @@
 add_executable(percolationBenchmarks percolationScenes.cpp)
 target_link_libraries(percolationBenchmarks PRIVATE demLib benchmark::benchmark)
 
+# Advance a cached state of the scenes (bit-for-bit and instruction-count
+# comparisons of two builds: benchmarks/sameState, docs/performance.md)
+add_executable(advanceState advanceState.cpp)
+target_link_libraries(advanceState PRIVATE demLib)
+
 # The side-by-side with OpenFOAM (benchmarks/peer/run)
 add_subdirectory(peer)
