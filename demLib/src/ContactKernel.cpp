@@ -172,6 +172,28 @@ template<bool exact, class Batch>
     return rare;
 }
 
+/// The lanes of the vector pass marked rare (b.rare[l] != 0), evaluated
+/// again by lane(l) with the exact law (scalar code).
+template<class Batch, class Lane>
+[[gnu::always_inline]] inline void reevaluateRare(Batch& b, int count, const Lane& lane)
+{
+    double any = 0;
+    for (int l = 0; l < count; ++l)
+    {
+        any = b.rare[l] > any ? b.rare[l] : any;
+    }
+    if (any != 0.0)
+    {
+        for (int l = 0; l < count; ++l)
+        {
+            if (b.rare[l] != 0.0)
+            {
+                lane(l);
+            }
+        }
+    }
+}
+
 // The operations below are those of contactForce, rotateIntoTangentPlane and
 // constantTorqueRolling (ContactLaw.hpp), written per component in the order
 // Eigen evaluates them ((x + y) + z for dot products and squared norms).
@@ -223,21 +245,7 @@ bool contactKernel(ContactBatch& b, int count, double dt, bool constantTorque, d
         const double e = b.overlap[l] - overlapFraction * (ri < rj ? ri : rj);
         excess = e > excess ? e : excess;
     }
-    double any = 0;
-    for (int l = 0; l < count; ++l)
-    {
-        any = b.rare[l] > any ? b.rare[l] : any;
-    }
-    if (any != 0.0)
-    {
-        for (int l = 0; l < count; ++l)
-        {
-            if (b.rare[l] != 0.0)
-            {
-                pairLane<true>(b, l, dt, constantTorque);
-            }
-        }
-    }
+    reevaluateRare(b, count, [&](int l) { pairLane<true>(b, l, dt, constantTorque); });
     return excess > 0;
 }
 
@@ -273,21 +281,7 @@ void wallContactKernel(WallBatch& b, int count, double dt, bool constantTorque)
     {
         b.rare[l] = wallLane<false>(b, l, dt, constantTorque) ? 1.0 : 0.0;
     }
-    double any = 0;
-    for (int l = 0; l < count; ++l)
-    {
-        any = b.rare[l] > any ? b.rare[l] : any;
-    }
-    if (any != 0.0)
-    {
-        for (int l = 0; l < count; ++l)
-        {
-            if (b.rare[l] != 0.0)
-            {
-                wallLane<true>(b, l, dt, constantTorque);
-            }
-        }
-    }
+    reevaluateRare(b, count, [&](int l) { wallLane<true>(b, l, dt, constantTorque); });
 }
 
 } // namespace detail

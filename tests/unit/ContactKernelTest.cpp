@@ -77,12 +77,7 @@ void checkBatch(std::mt19937_64& rng, int count, bool constantTorque, Regimes& s
         c.cn = 0.5 * u(rng);
         c.ct = 0.5 * u(rng);
         c.tangentialRatio = (2 - 0.3) / (2 * (1 - 0.3));
-        b.eStar[l] = c.eStar;
-        b.muS[l] = c.muS;
-        b.muR[l] = c.muR;
-        b.cn[l] = c.cn;
-        b.ct[l] = c.ct;
-        b.tangentialRatio[l] = c.tangentialRatio;
+        dem::detail::setLaneConstants(b, l, std::size_t(l), pc);
         // history: none, in the plane, or turned out of it by up to 60 degrees
         const int kind = int(4 * u(rng));
         Vec3 h = Vec3::Zero();
