@@ -964,7 +964,7 @@ struct System::KickDrift
     }
 };
 
-System::KickDrift System::kickDrift()
+System::KickDrift System::kickDrift() const
 {
     KickDrift k;
     k.XB = xAtBuild_.data();
@@ -986,7 +986,7 @@ System::KickDrift System::kickDrift()
 
 void System::stepTests(DriftFlags& flags) const
 {
-    KickDrift kd = const_cast<System*>(this)->kickDrift();
+    const KickDrift kd = kickDrift();
     const std::size_t n = p_.size();
     int bad = flags.bad;
     int leaving = flags.leaving;

@@ -171,7 +171,7 @@ private:
     /// The opening half kick and the drift of one particle with the tests
     /// of the step (the state's arrays at the time of the call).
     struct KickDrift;
-    KickDrift kickDrift();
+    KickDrift kickDrift() const;
     /// The exact per-step tests of the domain, the state and the exit for
     /// every particle (after a drift that needs a rebuild).
     void stepTests(DriftFlags& flags) const;
