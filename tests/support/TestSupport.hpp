@@ -187,7 +187,7 @@ inline double dampingForRestitution(double e, double mStar, double rStar, double
 /// ratio = (2-nu)/(2(1-nu)): Mindlin's no-slip stiffness 8 G* a. The contact
 /// point of a solid sphere (I = 2/5 m R^2) accelerates as w' = 3.5 Ft / m.
 /// totalForm: Ft = -kt(delta_n) u (the Zhu-Yu law: the force is a function of
-/// the accumulated displacement, as in DESIGN); otherwise incremental
+/// the accumulated displacement, docs/design.md section 2.1); otherwise incremental
 /// dFt = -kt dU (Mindlin-Deresiewicz, as in Maw, Barber & Fawcett 1976).
 /// Returns w_out / w_in; elastic normal impact (no damping).
 inline double stickingTangentialRestitution(double poissonRatio, bool totalForm, long steps = 40000)

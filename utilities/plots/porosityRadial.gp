@@ -1,5 +1,5 @@
-# Porosity of the packing against the distance from the axis (DESIGN
-# section 5, step 1), one curve per point, band +- sd over the replicates;
+# Porosity of the packing against the distance from the axis
+# (docs/percolation.md), one curve per point, band +- sd over the replicates;
 # reads <dir>/<point>/porosityRadial.dat.
 load system("dirname '".ARG0."'")."/common.gp"
 set output file(png, "porosityRadial.png")
