@@ -33,3 +33,9 @@ set_tests_properties(gas_off_reproduces_the_dem_only_run PROPERTIES LABELS coupl
 coupledTest(restarted_gas_run_continues_to_round_off gasRestart/run.sh)
 coupledTest(outputs_open_in_vtk_readers readers/run.sh)
 set_tests_properties(outputs_open_in_vtk_readers PROPERTIES SKIP_RETURN_CODE 77)
+
+# The picture of the bed (utilities/renderBed; VTK's Python module, offscreen
+# through xvfb-run): no solver run, so label unit
+add_test(NAME bed_picture_is_a_png_of_the_requested_size
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bedPicture/run.sh ${CMAKE_CURRENT_BINARY_DIR}/bed_picture_is_a_png_of_the_requested_size)
+set_tests_properties(bed_picture_is_a_png_of_the_requested_size PROPERTIES LABELS unit TIMEOUT 120 SKIP_RETURN_CODE 77)
