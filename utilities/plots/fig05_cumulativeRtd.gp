@@ -5,7 +5,7 @@
 load system("dirname '".ARG0."'")."/common.gp"
 c = (exists("released") && released) ? 5 : 3
 set output file(png, "fig05_cumulativeRtd.png")
-set multiplot layout 1,2 title "Cumulative residence-time distributions (Fig 5)"
+set multiplot layout 1,2 title "Cumulative residence-time distributions (Fig 5)\n".bandNote
 set key bottom right
 set yrange [0:1.05]
 set xlabel "t / (2D/g)^{1/2}"
@@ -14,12 +14,12 @@ set title "(a)"
 plot for [i=1:words(points)] file(file(dir, word(points, i)), "rtdCumulative.dat") \
          using 2:(column(c) - sd(c + 1)):(column(c) + sd(c + 1)) with filledcurves lc i notitle, \
      for [i=1:words(points)] file(file(dir, word(points, i)), "rtdCumulative.dat") \
-         using 2:c with lines lc i title word(points, i)
+         using 2:c with lines lc i title pointTitle(word(points, i))
 set ylabel "cumulative fraction of the exited particles"
 set xlabel "t / t_{mean}"
 set title "(b)"
 plot for [i=1:words(points)] file(file(dir, word(points, i)), "rtdCumulativeNormalised.dat") \
          using 1:($2 - sd(3)):($2 + sd(3)) with filledcurves lc i notitle, \
      for [i=1:words(points)] file(file(dir, word(points, i)), "rtdCumulativeNormalised.dat") \
-         using 1:2 with lines lc i title word(points, i)
+         using 1:2 with lines lc i title pointTitle(word(points, i))
 unset multiplot

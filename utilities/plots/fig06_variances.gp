@@ -3,7 +3,7 @@
 # the fit window (mean over the replicates).
 load system("dirname '".ARG0."'")."/common.gp"
 set output file(png, "fig06_variances.png")
-set multiplot layout 1,2 title "Variances of the particle positions (Fig 6)"
+set multiplot layout 1,2 title "Variances of the particle positions (Fig 6)\n".bandNote
 set key top left
 set xlabel "t / (2D/g)^{1/2}"
 set ylabel "<({/Symbol D}r)^2> / D^2"
@@ -11,7 +11,7 @@ set title "(a)"
 plot for [i=1:words(points)] file(file(dir, word(points, i)), "dispersion.dat") \
          using 2:($7 - sd(8)):($7 + sd(8)) with filledcurves lc i notitle, \
      for [i=1:words(points)] file(file(dir, word(points, i)), "dispersion.dat") \
-         using 2:7 with lines lc i title word(points, i), \
+         using 2:7 with lines lc i title pointTitle(word(points, i)), \
      for [i=1:words(points)] file(file(dir, word(points, i)), "dispersion.dat") \
          using 2:15 with lines dt 2 lw 2 lc rgb "black" title (i == 1 ? "fit 2 D_⊥ t + c" : "")
 set ylabel "<({/Symbol D}z)^2> / D^2"
@@ -19,7 +19,7 @@ set title "(b)"
 plot for [i=1:words(points)] file(file(dir, word(points, i)), "dispersion.dat") \
          using 2:($9 - sd(10)):($9 + sd(10)) with filledcurves lc i notitle, \
      for [i=1:words(points)] file(file(dir, word(points, i)), "dispersion.dat") \
-         using 2:9 with lines lc i title word(points, i), \
+         using 2:9 with lines lc i title pointTitle(word(points, i)), \
      for [i=1:words(points)] file(file(dir, word(points, i)), "dispersion.dat") \
          using 2:16 with lines dt 2 lw 2 lc rgb "black" title (i == 1 ? "fit 2 D_∥ t + c" : "")
 unset multiplot

@@ -4,5 +4,5 @@
 name = "fig07_sweepVelocity"
 xlab = "{/Symbol m}_r / D"
 logx = 1
-set title "Percolation velocity against rolling friction (Fig 7)"
+figtitle = "Percolation velocity against rolling friction (Fig 7)"
 load system("dirname '".ARG0."'")."/sweepVelocity.gp"

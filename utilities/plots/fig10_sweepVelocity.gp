@@ -4,5 +4,5 @@
 name = "fig10_sweepVelocity"
 xlab = "D / d"
 logx = 0
-set title "Percolation velocity against size ratio (Fig 10)"
+figtitle = "Percolation velocity against size ratio (Fig 10)"
 load system("dirname '".ARG0."'")."/sweepVelocity.gp"

@@ -4,5 +4,6 @@
 name = "fig12_sweepVelocity"
 xlab = "upward force f_e / (m g)"
 logx = 0
-set title "Percolation velocity against the upward force (Fig 12)"
+fits = 1
+figtitle = "Percolation velocity against the upward force (Fig 12)"
 load system("dirname '".ARG0."'")."/sweepVelocity.gp"
