@@ -14,7 +14,11 @@
 #      vtkOpenFOAMReader through the .foam file its Allrun writes: U, p,
 #      voidfraction, one tuple per cell;
 #   3. cases/counterCurrent's initial fields as its Allrun sets them up (its
-#      $_U0 expanded, expandInitialFields): time 0 read by vtkOpenFOAMReader.
+#      $_U0 expanded, expandInitialFields): time 0 read by vtkOpenFOAMReader;
+#   4. where ParaView is installed (pvbatch): README's "Opening the results"
+#      as written (paraviewSteps.py): the Glyph filter draws every particle,
+#      the built-in OpenFOAM reader lists time 0 once Skip Zero Time is
+#      unticked and reads U and p at every time.
 # Skipped (ctest: return code 77) with a message when VTK's Python module is
 # not installed.
 #
@@ -64,5 +68,19 @@ rm -rf "$cc" && mkdir -p "$cc" && cp -r "$top/cases/counterCurrent/0" "$top/case
 ) || fail "cannot set up the counter-current case (see $cc)"
 grep -q '\$' "$cc/0/U" && fail "expandInitialFields left a \$ in $cc/0/U"
 "$python" "$reader" "$cc" --initial || fail "the counter-current case's time 0 does not read (see above)"
+
+# 4. README's steps in ParaView itself, where ParaView is installed (pvbatch,
+# Debian packages paraview and python3-paraview; not installed by Allwmake)
+if command -v pvbatch > /dev/null && /usr/bin/python3 -c 'import paraview' 2> /dev/null; then
+    nBed=$("$python" -c "import vtk,sys; r=vtk.vtkXMLPolyDataReader(); r.SetFileName(sys.argv[1]); r.Update(); print(r.GetOutput().GetNumberOfPoints())" \
+        "$bed/VTK/$(ls "$bed/VTK" | grep -m1 '\.vtp$')")
+    pv=(pvbatch)
+    [ -n "${DISPLAY:-}" ] || pv=(xvfb-run -a pvbatch)
+    "${pv[@]}" "$here/paraviewSteps.py" "$bed/VTK/particles.pvd" "$nBed" "$bed/bed.foam" "$cc/counterCurrent.foam" \
+        > "$base/log.paraview" 2>&1 || { grep -v 'nested list' "$base/log.paraview"; fail "README's ParaView steps do not work as written"; }
+    grep '^ParaView' "$base/log.paraview"
+else
+    echo "ParaView (pvbatch, python3-paraview) not installed: README's steps in ParaView itself not tried"
+fi
 
 echo "PASS: outputs_open_in_vtk_readers ($base)"
