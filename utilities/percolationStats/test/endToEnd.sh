@@ -22,7 +22,8 @@
 #   7. percolationCompare on the sweep of 1.: vp 0.12 against 0.06 and the
 #      trend of vp over the sweep resolved with the right sign (p < 0.01),
 #      exit codes 2 and 1 for a bad command line and a missing folder; the
-#      scripts pairedTable and claimTests of cases/percolationSweeps on it.
+#      scripts pairedTable and claimTests (with its Holm correction) of
+#      cases/percolationSweeps on it.
 # Usage: endToEnd.sh SYNTHETIC STATS PLOTDIR WORKDIR COMPARE
 set -eu
 gen=$1
@@ -176,5 +177,11 @@ PATH="$(dirname "$compare"):$PATH" "$sweeps/claimTests" "$work/sweeps" > "$work/
 grep -q '^| vpSlope\* | all | 9 at 3 points | .* | yes |$' "$work/claims.md" &&
     grep -q '^height: no statistics' "$work/claims.md" ||
     fail "claimTests: $(head -n 30 "$work/claims.md")"
+# Holm over the family (14 tests here): 2b's p 0.000118 is the fifth
+# smallest, adjusted to the running maximum of (m - r + 1) p, which is the
+# fourth's 11 x 0.000113 = 0.00124 (Bonferroni would give 0.00165)
+grep -q 'Holm-Bonferroni at 5 % (14 tests)' "$work/claims.md" &&
+    grep -q '^| 2b (muR) | Dpar\* (all) | 0.000118 | 0.00124 | yes | the same |$' "$work/claims.md" ||
+    fail "claimTests, Holm: $(sed -n '/Holm-Bonferroni/,$p' "$work/claims.md")"
 echo "percolationCompare, pairedTable, claimTests: as expected"
 echo "PASS"
