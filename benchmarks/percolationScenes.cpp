@@ -162,6 +162,28 @@ void addFines(System& s)
     s.insertRandom(placedInsertion(s, stage, top));
 }
 
+/// The frozen-bed percolation at its release: the settled bed frozen and the
+/// 500 fines above it, at dt 1e-5 s (the start of finesFrozenBed), cached
+/// for benchmarks/sameState and advanceState.
+const std::string& frozenReleaseStateFile()
+{
+    static const std::string file = []
+    {
+        const std::string f = stageFiles("finesFrozenState", 1).front();
+        if (!allExist({f}))
+        {
+            auto s = settledBed(1e-5, 2);
+            s->setTime(0);
+            s->setGroupFrozen(s->groupIndex("packing"), true);
+            addFines(*s);
+            s->writeCheckpoint(f);
+            std::fprintf(stderr, "frozen-bed release state: %zu particles\n", s->particles().size());
+        }
+        return f;
+    }();
+    return file;
+}
+
 /// The percolation of the 500 fines through the mobile bed at dt 1e-5 s,
 /// a state every 0.05 s from the release.
 const std::vector<std::string>& percolationStateFiles()
@@ -269,6 +291,7 @@ void finesFrozenBed(benchmark::State& state)
     long allocs = 0;
     std::size_t exited = 0;
     std::unique_ptr<System> s;
+    frozenReleaseStateFile(); // cached for sameState (the run below does not read it)
     for (auto _ : state)
     {
         state.PauseTiming();

@@ -217,6 +217,7 @@ void System::compactRemoved()
     forEachDerivedArray(compact);
     list_->renumber(newIndex, m);
     stats_.neighbourPairs = list_->size();
+    refreshMobileIndex();
 }
 
 } // namespace dem

@@ -118,9 +118,23 @@ void System::rebuildNeighbours()
     }
     list_->build(p_.x, p_.radius, frozen_, skin_, nThreads_, generation_);
     xAtBuild_ = p_.x;
+    refreshMobileIndex();
     updateWallNear(true);
     ++stats_.neighbourBuilds;
     stats_.neighbourPairs = list_->size();
+}
+
+void System::refreshMobileIndex()
+{
+    mobile_.clear();
+    mobileOf_ = p_.size();
+    for (std::size_t i = 0; i < p_.size(); ++i)
+    {
+        if (!frozen_[i])
+        {
+            mobile_.push_back(i);
+        }
+    }
 }
 
 void System::updateWallNear(bool clearFar)

@@ -254,7 +254,10 @@ struct ClosingPass
 detail::WallForcesResult System::wallForcesAndClosingPass(
     double dt, double kickHalf, bool record, bool direct, bool driftNext, double worstPairRatio)
 {
-    const std::size_t n = p_.size();
+    if (mobileOf_ != p_.size())
+    {
+        refreshMobileIndex(); // particles added or removed since (a safety net: they rebuild first)
+    }
     const std::size_t nw = walls_.size();
     std::vector<char>& wallOn = wallOnScratch_;
     wallOn.assign(nw, 0);
@@ -277,74 +280,88 @@ detail::WallForcesResult System::wallForcesAndClosingPass(
         p_.x.data(), p_.v.data(), p_.omega.data(), p_.externalForce.data(), p_.mass.data(), p_.invMass.data(),
         p_.invInertia.data(), p_.group.data(), groups_, sim_.gravity, kickHalf, record, false};
     const char* const frozen = frozen_.data();
+    // every particle mobile: the loops run over the indices themselves
+    const std::size_t nm = mobile_.size();
+    const std::size_t* const mobile = nm == p_.size() ? nullptr : mobile_.data();
     const std::uint64_t* const wallNearMask = wallNear_.data();
     detail::WallForcesResult result;
     std::size_t wallContacts = 0;
     int bad = 0;
     int need = 0;
     int leaving = 0;
+// the loops over the mobile particles, over their index list or, with every
+// particle mobile, over the indices themselves (no indirection)
 #pragma omp parallel num_threads(nThreads_)
     {
-        detail::WallWork& work = wallWork_[std::size_t(omp_get_thread_num())];
-        WallPass pass(work, wallState, wallHistory_, p_, wallNear_.data(), frozen, groupMaterial_.data(),
-            pairConstants_.data(), materials_.size(), dt, sim_.rollingModel, direct, forceSum, torqueSum);
+        const auto loops = [&](auto index)
+        {
+            detail::WallWork& work = wallWork_[std::size_t(omp_get_thread_num())];
+            WallPass pass(work, wallState, wallHistory_, p_, wallNear_.data(), frozen, groupMaterial_.data(),
+                pairConstants_.data(), materials_.size(), dt, sim_.rollingModel, direct, forceSum, torqueSum);
 #pragma omp for schedule(static) reduction(+ : wallContacts) nowait
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            if (frozen[i] || (wallNearMask[i] == 0 && nw <= 64))
+            for (std::size_t k = 0; k < nm; ++k)
             {
-                continue;
+                const std::size_t i = index(k);
+                if (wallNearMask[i] == 0 && nw <= 64)
+                {
+                    continue;
+                }
+                wallContacts += pass.particle(i);
             }
-            wallContacts += pass.particle(i);
-        }
-        pass.finish();
+            pass.finish();
 #pragma omp critical
-        {
-            if (pass.worstRatio() > result.worstRatio
-                || (pass.worstRatio() == result.worstRatio && pass.worstParticle() >= 0
-                    && pass.worstParticle() < result.worstParticle))
             {
-                result.worstRatio = pass.worstRatio();
-                result.worstParticle = pass.worstParticle();
+                if (pass.worstRatio() > result.worstRatio
+                    || (pass.worstRatio() == result.worstRatio && pass.worstParticle() >= 0
+                        && pass.worstParticle() < result.worstParticle))
+                {
+                    result.worstRatio = pass.worstRatio();
+                    result.worstParticle = pass.worstParticle();
+                }
             }
-        }
 // every overlap is known: the next step's drift is done in this pass
 // when the evaluation does not fail
 #pragma omp barrier
-        ClosingPass closing = closingTemplate; // in registers (not re-read after each store)
-        closing.drift = driftNext && worstPairRatio <= overlapLimit && result.worstRatio <= overlapLimit;
-        // the same static partition of the particles as above
-        std::size_t c = 0;
-        const std::size_t nc = work.particle.size();
+            ClosingPass closing = closingTemplate; // in registers (not re-read after each store)
+            closing.drift = driftNext && worstPairRatio <= overlapLimit && result.worstRatio <= overlapLimit;
+            // the same static partition of the mobile particles as above; frozen
+            // particles need no force (refreshFrozenContactForces), their sums
+            // stay zero
+            std::size_t c = 0;
+            const std::size_t nc = work.particle.size();
 #pragma omp for schedule(static) reduction(|| : bad, need, leaving)
-        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t k = 0; k < nm; ++k)
+            {
+                const std::size_t i = index(k);
+                Vec3 f = Vec3::Zero();
+                Vec3 t = Vec3::Zero();
+                if (direct)
+                {
+                    // read and cleared for the next evaluation
+                    f = forceSum[i];
+                    t = torqueSum[i];
+                    forceSum[i].setZero();
+                    torqueSum[i].setZero();
+                }
+                if (!direct)
+                {
+                    gatherPairForces(i, f, t);
+                }
+                for (; c < nc && work.particle[c] == i; ++c)
+                {
+                    f += work.force[c];
+                    t += work.torque[c];
+                }
+                closing(i, f, t, bad, need, leaving);
+            }
+        };
+        if (mobile != nullptr)
         {
-            // frozen particles need no force (refreshFrozenContactForces);
-            // their sums stay zero
-            if (frozen[i])
-            {
-                continue;
-            }
-            Vec3 f = Vec3::Zero();
-            Vec3 t = Vec3::Zero();
-            if (direct)
-            {
-                // read and cleared for the next evaluation
-                f = forceSum[i];
-                t = torqueSum[i];
-                forceSum[i].setZero();
-                torqueSum[i].setZero();
-            }
-            if (!direct)
-            {
-                gatherPairForces(i, f, t);
-            }
-            for (; c < nc && work.particle[c] == i; ++c)
-            {
-                f += work.force[c];
-                t += work.torque[c];
-            }
-            closing(i, f, t, bad, need, leaving);
+            loops([mobile](std::size_t k) { return mobile[k]; });
+        }
+        else
+        {
+            loops([](std::size_t k) { return k; });
         }
     }
     result.contacts = wallContacts;

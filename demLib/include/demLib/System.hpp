@@ -253,6 +253,7 @@ private:
     /// Reorder the particles along a Morton curve (before a rebuild).
     void sortParticles();
     void compactRemoved();
+    void refreshMobileIndex();
 
     /// f(array) for every per-particle array of the state: those of
     /// Particles, the positions at the last build and the frozen flags,
@@ -318,6 +319,12 @@ private:
     std::vector<char> removed_;
 
     std::vector<char> frozen_; ///< per particle
+    /// the indices of the mobile particles, ascending: the loops of the step
+    /// that skip frozen particles run over these (set at every rebuild and
+    /// compaction, the only places the order or the count change between
+    /// force evaluations)
+    std::vector<std::size_t> mobile_;
+    std::size_t mobileOf_ = 0; ///< the particle count mobile_ was made for
     std::vector<char> wallOnScratch_;
     std::vector<long> newIndexScratch_; ///< compactRemoved, sortParticles
     // sortParticles: keys and the gather buffers of each array type
