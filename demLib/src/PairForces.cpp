@@ -153,6 +153,12 @@ detail::PairForcesResult System::pairForces(double dt, bool keep, bool refresh, 
     const int* __restrict groupMaterial = groupMaterial_.data();
     const PairConstants* __restrict pairConstants = pairConstants_.data();
     const std::size_t* __restrict rowStart = L.start.data();
+    if (pairRowsOf_ != n)
+    {
+        refreshMobileIndex(); // particles added or removed since (a safety net: they rebuild first)
+    }
+    const std::size_t* __restrict rows = pairRows_.data();
+    const std::size_t nRows = pairRows_.size();
     const int* __restrict neighbour = L.nbr.data();
     ContactHistory* __restrict history = L.hist.data();
     char* __restrict touching = L.touching.data();
@@ -182,15 +188,14 @@ detail::PairForcesResult System::pairForces(double dt, bool keep, bool refresh, 
             myContacts += std::size_t(count);
             count = 0;
         };
+        // the rows with entries, ascending (a frozen packing's rows are
+        // mostly empty: the pairs of two frozen particles are not listed)
 #pragma omp for schedule(dynamic, 256) nowait
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t r = 0; r < nRows; ++r)
         {
+            const std::size_t i = rows[r];
             const std::size_t k0 = rowStart[i];
             const std::size_t k1 = rowStart[i + 1];
-            if (k0 == k1)
-            {
-                continue;
-            }
             const Vec3 xi = position[i];
             const Vec3 vi = velocity[i];
             const Vec3 wi = spin[i];

@@ -135,6 +135,19 @@ void System::refreshMobileIndex()
             mobile_.push_back(i);
         }
     }
+    pairRows_.clear();
+    pairRowsOf_ = p_.size();
+    const NeighbourList& L = *list_;
+    if (L.start.size() == p_.size() + 1)
+    {
+        for (std::size_t i = 0; i < p_.size(); ++i)
+        {
+            if (L.start[i] != L.start[i + 1])
+            {
+                pairRows_.push_back(i);
+            }
+        }
+    }
 }
 
 void System::updateWallNear(bool clearFar)

@@ -325,6 +325,10 @@ private:
     /// force evaluations)
     std::vector<std::size_t> mobile_;
     std::size_t mobileOf_ = 0; ///< the particle count mobile_ was made for
+    /// the particles whose row of the neighbour list has entries, ascending
+    /// (the pair pass runs over these; set with mobile_)
+    std::vector<std::size_t> pairRows_;
+    std::size_t pairRowsOf_ = 0;
     std::vector<char> wallOnScratch_;
     std::vector<long> newIndexScratch_; ///< compactRemoved, sortParticles
     // sortParticles: keys and the gather buffers of each array type
