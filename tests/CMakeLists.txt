@@ -51,6 +51,7 @@ percolationTest(grooveRollOffTest verification verification/GrooveRollOffTest.cp
 percolationTest(floatingPointTrapTest unit unit/FloatingPointTrapTest.cpp)
 percolationTest(guardTest unit unit/GuardTest.cpp)
 percolationTest(contactKernelTest unit unit/ContactKernelTest.cpp)
+percolationTest(checkpointIntegrityTest unit unit/CheckpointIntegrityTest.cpp)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/coupled/CMakeLists.txt)
     add_subdirectory(coupled)

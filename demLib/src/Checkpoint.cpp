@@ -1,13 +1,19 @@
 // dem::System: the checkpoint, the full state in binary (a run restarted
-// from it continues bit for bit).
+// from it continues bit for bit), written crash-safe with its length and
+// checksum in the header so that a damaged file is recognised.
 #include "demLib/System.hpp"
 
 #include "NeighbourList.hpp"
 #include "demLib/Error.hpp"
 
+#include "demLib/AtomicFile.hpp"
+
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
 
 namespace dem
@@ -17,7 +23,7 @@ namespace
 {
 
 template<class T>
-void writeVector(std::ofstream& os, const std::vector<T>& v)
+void writeVector(std::ostream& os, const std::vector<T>& v)
 {
     const std::uint64_t n = v.size();
     os.write(reinterpret_cast<const char*>(&n), sizeof(n));
@@ -28,13 +34,13 @@ void writeVector(std::ofstream& os, const std::vector<T>& v)
 }
 
 template<class T>
-void readVector(std::ifstream& is, std::vector<T>& v, const std::string& path)
+void readVector(std::istream& is, std::vector<T>& v, const std::string& path)
 {
     std::uint64_t n = 0;
     is.read(reinterpret_cast<char*>(&n), sizeof(n));
     if (!is || n > (std::uint64_t(1) << 40))
     {
-        throw IoError(path + ": truncated or corrupt checkpoint");
+        throw CheckpointDamaged(path + ": truncated or corrupt checkpoint");
     }
     v.resize(n);
     if (n)
@@ -43,38 +49,127 @@ void readVector(std::ifstream& is, std::vector<T>& v, const std::string& path)
     }
     if (!is)
     {
-        throw IoError(path + ": truncated checkpoint");
+        throw CheckpointDamaged(path + ": truncated checkpoint");
     }
 }
 
 template<class T>
-void writePod(std::ofstream& os, const T& v)
+void writePod(std::ostream& os, const T& v)
 {
     os.write(reinterpret_cast<const char*>(&v), sizeof(T));
 }
 
 template<class T>
-void readPod(std::ifstream& is, T& v, const std::string& path)
+void readPod(std::istream& is, T& v, const std::string& path)
 {
     is.read(reinterpret_cast<char*>(&v), sizeof(T));
     if (!is)
     {
-        throw IoError(path + ": truncated checkpoint");
+        throw CheckpointDamaged(path + ": truncated checkpoint");
     }
 }
 
-constexpr char checkpointMagic[8] = {'D', 'E', 'M', 'L', 'I', 'B', 'C', '4'};
+// Format 5: magic, payload length (uint64), FNV-1a 64 of the payload
+// (uint64), payload. Format 4 (read still): magic, payload, no check.
+constexpr char checkpointMagic[8] = {'D', 'E', 'M', 'L', 'I', 'B', 'C', '5'};
+constexpr char checkpointMagic4[8] = {'D', 'E', 'M', 'L', 'I', 'B', 'C', '4'};
+constexpr std::size_t headerBytes = sizeof(checkpointMagic) + 2 * sizeof(std::uint64_t);
+
+std::uint64_t fnv1a64(const char* data, std::size_t n)
+{
+    std::uint64_t h = 14695981039346656037ull;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        h ^= std::uint8_t(data[i]);
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+std::string hex(std::uint64_t v)
+{
+    char buf[24];
+    std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(v));
+    return buf;
+}
+
+// The payload of the checkpoint at path, checked: throws CheckpointDamaged or
+// IoError naming the file and what is wrong
+std::string checkedPayload(const std::string& path)
+{
+    std::ifstream is(path, std::ios::binary);
+    if (!is)
+    {
+        throw IoError(path + ": cannot open checkpoint");
+    }
+    std::string bytes((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+    if (is.bad())
+    {
+        throw IoError(path + ": read error");
+    }
+    if (bytes.empty())
+    {
+        throw CheckpointDamaged(path + ": empty checkpoint (0 bytes): the write was cut short");
+    }
+    if (bytes.size() >= sizeof(checkpointMagic4)
+        && std::memcmp(bytes.data(), checkpointMagic4, sizeof(checkpointMagic4)) == 0)
+    {
+        // the previous format: no length or checksum, checked while parsed
+        return bytes.substr(sizeof(checkpointMagic4));
+    }
+    if (bytes.size() < sizeof(checkpointMagic) || std::memcmp(bytes.data(), checkpointMagic, sizeof(checkpointMagic)) != 0)
+    {
+        if (bytes.size() < sizeof(checkpointMagic)
+            && std::memcmp(bytes.data(), checkpointMagic, bytes.size()) == 0)
+        {
+            throw CheckpointDamaged(path + ": truncated checkpoint (" + std::to_string(bytes.size())
+                                    + " bytes, not even the header)");
+        }
+        throw IoError(path + ": not a demLib checkpoint (bad magic)");
+    }
+    if (bytes.size() < headerBytes)
+    {
+        throw CheckpointDamaged(path + ": truncated checkpoint (" + std::to_string(bytes.size()) + " bytes, the header alone is "
+                                + std::to_string(headerBytes) + ")");
+    }
+    std::uint64_t length = 0;
+    std::uint64_t sum = 0;
+    std::memcpy(&length, bytes.data() + sizeof(checkpointMagic), sizeof(length));
+    std::memcpy(&sum, bytes.data() + sizeof(checkpointMagic) + sizeof(length), sizeof(sum));
+    const std::uint64_t have = bytes.size() - headerBytes;
+    if (have < length)
+    {
+        throw CheckpointDamaged(path + ": truncated checkpoint (" + std::to_string(bytes.size()) + " bytes of the "
+                                + std::to_string(length + headerBytes) + " written)");
+    }
+    if (have > length)
+    {
+        throw CheckpointDamaged(path + ": damaged checkpoint (" + std::to_string(bytes.size()) + " bytes where its header says "
+                                + std::to_string(length + headerBytes) + ")");
+    }
+    const std::uint64_t actual = fnv1a64(bytes.data() + headerBytes, bytes.size() - headerBytes);
+    if (actual != sum)
+    {
+        throw CheckpointDamaged(path + ": damaged checkpoint (checksum " + hex(actual) + " where " + hex(sum)
+                                + " was written: the content changed after the write)");
+    }
+    return bytes.substr(headerBytes);
+}
 
 } // namespace
 
+void System::verifyCheckpoint(const std::string& path)
+{
+    checkedPayload(path);
+}
+
 void System::writeCheckpoint(const std::string& path) const
 {
-    std::ofstream os(path, std::ios::binary | std::ios::trunc);
-    if (!os)
-    {
-        throw IoError(path + ": cannot open for writing");
-    }
+    std::ostringstream os(std::ios::binary);
+    // the header: magic, then the length and the checksum, set at the end
     os.write(checkpointMagic, sizeof(checkpointMagic));
+    writePod(os, std::uint64_t(0));
+    writePod(os, std::uint64_t(0));
     writePod(os, std::uint64_t(materials_.size()));
     writePod(os, std::uint64_t(groups_.size()));
     writePod(os, std::uint64_t(walls_.size()));
@@ -123,23 +218,19 @@ void System::writeCheckpoint(const std::string& path) const
     }
     if (!os)
     {
-        throw IoError(path + ": write failed (disk full?)");
+        throw IoError(path + ": cannot assemble the checkpoint in memory");
     }
+    std::string file = os.str();
+    const std::uint64_t length = file.size() - headerBytes;
+    const std::uint64_t sum = fnv1a64(file.data() + headerBytes, length);
+    std::memcpy(&file[sizeof(checkpointMagic)], &length, sizeof(length));
+    std::memcpy(&file[sizeof(checkpointMagic) + sizeof(length)], &sum, sizeof(sum));
+    writeFileAtomically(path, file);
 }
 
 void System::readCheckpoint(const std::string& path)
 {
-    std::ifstream is(path, std::ios::binary);
-    if (!is)
-    {
-        throw IoError(path + ": cannot open checkpoint");
-    }
-    char magic[sizeof(checkpointMagic)];
-    is.read(magic, sizeof(magic));
-    if (!is || std::memcmp(magic, checkpointMagic, sizeof(magic)) != 0)
-    {
-        throw IoError(path + ": not a demLib checkpoint (bad magic)");
-    }
+    std::istringstream is(checkedPayload(path), std::ios::binary);
     std::uint64_t nm, ng, nw;
     readPod(is, nm, path);
     readPod(is, ng, path);
@@ -156,13 +247,13 @@ void System::readCheckpoint(const std::string& path)
         readPod(is, len, path);
         if (len > 4096)
         {
-            throw IoError(path + ": corrupt checkpoint (name length)");
+            throw CheckpointDamaged(path + ": corrupt checkpoint (name length)");
         }
         std::string name(len, '\0');
         is.read(name.data(), std::streamsize(len));
         if (!is)
         {
-            throw IoError(path + ": truncated checkpoint");
+            throw CheckpointDamaged(path + ": truncated checkpoint");
         }
         if (name != expected)
         {
@@ -205,7 +296,7 @@ void System::readCheckpoint(const std::string& path)
     readPod(is, nExits, path);
     if (nExits > (std::uint64_t(1) << 40))
     {
-        throw IoError(path + ": corrupt checkpoint (exit count)");
+        throw CheckpointDamaged(path + ": corrupt checkpoint (exit count)");
     }
     exits_.resize(nExits);
     for (ExitEvent& e : exits_)
@@ -222,7 +313,7 @@ void System::readCheckpoint(const std::string& path)
     {
         if (gi < 0 || std::size_t(gi) >= groups_.size())
         {
-            throw IoError(path + ": particle group index out of range");
+            throw CheckpointDamaged(path + ": corrupt checkpoint (particle group index out of range)");
         }
     }
     // the arrays must fit together before anything indexes them
@@ -244,7 +335,7 @@ void System::readCheckpoint(const std::string& path)
     }
     if (!ok)
     {
-        throw IoError(path + ": corrupt checkpoint (array sizes or neighbour indices do not fit together)");
+        throw CheckpointDamaged(path + ": corrupt checkpoint (array sizes or neighbour indices do not fit together)");
     }
     list_->finishRestore();
     updateWallNear(false);

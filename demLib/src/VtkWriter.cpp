@@ -1,11 +1,12 @@
 #include "demLib/VtkWriter.hpp"
 
+#include "demLib/AtomicFile.hpp"
 #include "demLib/Error.hpp"
 #include "demLib/System.hpp"
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace dem
@@ -14,7 +15,7 @@ namespace dem
 namespace
 {
 
-void writeVectors(std::ofstream& os, const char* name, const std::vector<Vec3>& v)
+void writeVectors(std::ostream& os, const char* name, const std::vector<Vec3>& v)
 {
     os << "        <DataArray type=\"Float64\" Name=\"" << name << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
     char buf[96];
@@ -41,11 +42,9 @@ void writeVtp(const std::string& path, const System& s, const std::vector<VtpVec
                           + " particles");
         }
     }
-    std::ofstream os(path, std::ios::trunc);
-    if (!os)
-    {
-        throw IoError(path + ": cannot open for writing");
-    }
+    // assembled in memory, then written crash-safe (a temporary file renamed
+    // over path)
+    std::ostringstream os;
     os << "<?xml version=\"1.0\"?>\n"
        << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
        << "  <PolyData>\n"
@@ -103,8 +102,9 @@ void writeVtp(const std::string& path, const System& s, const std::vector<VtpVec
        << "</VTKFile>\n";
     if (!os)
     {
-        throw IoError(path + ": write failed (disk full?)");
+        throw IoError(path + ": cannot assemble the file in memory");
     }
+    writeFileAtomically(path, os.str());
 }
 
 void PvdSeries::add(double time, const std::string& file)
@@ -124,33 +124,19 @@ void PvdSeries::truncateAfter(double time)
 
 void PvdSeries::write() const
 {
-    const std::string tmp = path_ + ".tmp";
+    std::ostringstream os;
+    os << "<?xml version=\"1.0\"?>\n"
+       << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+       << "  <Collection>\n";
+    char buf[64];
+    for (const auto& e : entries_)
     {
-        std::ofstream os(tmp, std::ios::trunc);
-        if (!os)
-        {
-            throw IoError(tmp + ": cannot open for writing");
-        }
-        os << "<?xml version=\"1.0\"?>\n"
-           << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
-           << "  <Collection>\n";
-        char buf[64];
-        for (const auto& e : entries_)
-        {
-            std::snprintf(buf, sizeof(buf), "%.12g", e.first);
-            os << "    <DataSet timestep=\"" << buf << "\" group=\"\" part=\"0\" file=\"" << e.second << "\"/>\n";
-        }
-        os << "  </Collection>\n"
-           << "</VTKFile>\n";
-        if (!os)
-        {
-            throw IoError(tmp + ": write failed (disk full?)");
-        }
+        std::snprintf(buf, sizeof(buf), "%.12g", e.first);
+        os << "    <DataSet timestep=\"" << buf << "\" group=\"\" part=\"0\" file=\"" << e.second << "\"/>\n";
     }
-    if (std::rename(tmp.c_str(), path_.c_str()) != 0)
-    {
-        throw IoError(path_ + ": cannot replace");
-    }
+    os << "  </Collection>\n"
+       << "</VTKFile>\n";
+    writeFileAtomically(path_, os.str());
 }
 
 } // namespace dem

@@ -43,4 +43,14 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// A checkpoint file is damaged: truncated, of the wrong length, or its
+/// checksum does not match (a write cut short by a kill or a full disk, a
+/// bad copy). The message names the file and what is wrong. A checkpoint
+/// that is intact but does not fit the case is an IoError, not this.
+class CheckpointDamaged : public IoError
+{
+public:
+    using IoError::IoError;
+};
+
 } // namespace dem

@@ -195,9 +195,18 @@ public:
 
     // ---- checkpoint ----
     /// Full state, contact history included (binary). A run restarted from
-    /// it continues exactly as the uninterrupted one.
+    /// it continues exactly as the uninterrupted one. Written crash-safe
+    /// (a temporary file renamed over path: a kill leaves the old or the new
+    /// file) with the payload's length and FNV-1a checksum in its header.
     void writeCheckpoint(const std::string& path) const;
+    /// Throws CheckpointDamaged (truncated, bad length or checksum) or
+    /// IoError (not a checkpoint, or not of this case), naming the file.
+    /// Reads the current format and the previous one (no checksum).
     void readCheckpoint(const std::string& path);
+    /// Whether the file at path is a complete checkpoint (magic, length and
+    /// checksum; the content is not checked against a case). Throws
+    /// CheckpointDamaged or IoError naming the file and what is wrong.
+    static void verifyCheckpoint(const std::string& path);
 
 private:
     /// The checks of every parameter (Validate.cpp), in sections; each

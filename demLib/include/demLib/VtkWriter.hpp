@@ -26,9 +26,11 @@ struct VtpVectorArray
 /// centres, vertex cells, point data id, group, diameter, velocity,
 /// angularVelocity, contactForce, externalForce, then the extra arrays.
 /// Throws IoError when an extra array's size is not the particle count.
+/// Crash-safe: written to path.tmp, flushed and renamed over path.
 void writeVtp(const std::string& path, const System& s, const std::vector<VtpVectorArray>& extra = {});
 
-/// A .pvd collection file rewritten in full each time an entry is added.
+/// A .pvd collection file rewritten in full each time an entry is added
+/// (crash-safe, as writeVtp).
 class PvdSeries
 {
 public:

@@ -6,11 +6,14 @@
 
 #include "demProperties.H"
 
+#include "demLib/AtomicFile.hpp"
+#include "demLib/Error.hpp"
 #include "demLib/System.hpp"
 
 #include "OSspecific.H"
 
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 
@@ -158,10 +161,23 @@ Foam::autoPtr<Foam::OFstream> Foam::demOutput::openSeries
     if (restart)
     {
         std::ifstream in(path);
+        std::string text
+        (
+            (std::istreambuf_iterator<char>(in)),
+            std::istreambuf_iterator<char>()
+        );
+        // A last line without its newline was cut short (a kill while the
+        // row was written): dropped
+        if (!text.empty() && text.back() != '\n')
+        {
+            text.erase(text.find_last_of('\n') == std::string::npos ? 0 : text.find_last_of('\n') + 1);
+            ++dropped;
+        }
+        std::istringstream lines(text);
         const scalar tStart = runTime.startTime().value();
         const scalar tol = 1e-9*max(runTime.deltaTValue(), SMALL);
         std::string line;
-        while (std::getline(in, line))
+        while (std::getline(lines, line))
         {
             std::istringstream ss(line);
             std::string col;
@@ -185,27 +201,52 @@ Foam::autoPtr<Foam::OFstream> Foam::demOutput::openSeries
         }
     }
 
-    autoPtr<OFstream> osPtr(new OFstream(path));
-    OFstream& os = osPtr();
-    os.precision(12);
-    if (kept.empty())
+    // The kept lines (or the header) replace the file crash-safe, then the
+    // rows are appended to it
+    std::string start;
+    const bool continued = !kept.empty();
+    if (!continued)
     {
         for (const std::string& line : header)
         {
-            os  << "# " << line.c_str() << nl;
+            start += "# " + line + "\n";
         }
     }
     else
     {
         for (const std::string& line : kept)
         {
-            os  << line.c_str() << nl;
+            start += line + "\n";
         }
+    }
+    try
+    {
+        dem::writeFileAtomically(path, start);
+    }
+    catch (const dem::IoError& err)
+    {
+        FatalErrorInFunction
+            << err.what() << exit(FatalError);
+    }
+    autoPtr<OFstream> osPtr
+    (
+        new OFstream
+        (
+            path,
+            IOstream::ASCII,
+            IOstream::currentVersion,
+            IOstream::UNCOMPRESSED,
+            true
+        )
+    );
+    OFstream& os = osPtr();
+    os.precision(12);
+    if (continued)
+    {
         Info<< "DEM output: continuing " << path << " (kept "
             << label(kept.size()) << " lines, dropped " << dropped
             << " rows after the start time)" << endl;
     }
-    os.flush();
     return osPtr;
 }
 
