@@ -40,8 +40,8 @@ auto demFatal = [&](const dem::SimulationError& err, const char* during)
         runTime.setTime(demSystem.time(), runTime.timeIndex());
         Info<< nl << "DEM failed " << during << " at time "
             << runTime.timeName() << ": writing the state" << endl;
-        demOut.write(demSystem);
         runTime.writeNow();
+        demOut.write(demSystem);
         checkpoint = runTime.timeName()/"dem"/"state.bin";
     }
     else

@@ -15,7 +15,10 @@ Description
     progress and, at write times, writes the particles
     (VTK/particles_<timeIndex>.vtp, VTK/particles.pvd) and a checkpoint
     (<time>/dem/state.bin) from which a run started at that time continues
-    exactly.
+    exactly. Every such file is written crash-safe (a temporary file renamed
+    over it); the checkpoint, written last, carries its length and checksum.
+    A restart whose start folder's checkpoint is damaged starts from the
+    newest earlier folder with an intact one (selectStartTime.H).
 
     Gas off: the mesh is read but no gas equation is solved.
 
@@ -47,6 +50,8 @@ Description
 #include "gasPhase.H"
 #include "percolationStatistics.H"
 #include "stopCondition.H"
+#include "demRunTime.H"
+#include "demLib/AtomicFile.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -86,7 +91,8 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCaseLists.H"
-    #include "createTime.H"
+    #include "createDemTime.H"
+    #include "selectStartTime.H"
     #include "createMesh.H"
     #include "createFields.H"
     #include "setDemTimeStep.H"
@@ -142,11 +148,13 @@ int main(int argc, char *argv[])
         }
         else
         {
+            // The gas fields first, the DEM checkpoint last: an intact
+            // checkpoint in a time folder means the folder is complete
+            runTime.write();
             if (runTime.writeTime())
             {
                 demOut.write(demSystem);
             }
-            runTime.write();
         }
 
         runTime.printExecutionTime(Info);
