@@ -31,6 +31,7 @@ add_test(NAME gas_off_reproduces_the_dem_only_run
             ${CMAKE_CURRENT_BINARY_DIR}/gas_off_reproduces_the_dem_only_run $<TARGET_FILE:demOnlyRun>)
 set_tests_properties(gas_off_reproduces_the_dem_only_run PROPERTIES LABELS coupled TIMEOUT 600)
 coupledTest(restarted_gas_run_continues_to_round_off gasRestart/run.sh)
+coupledTest(damaged_checkpoint_restarts_from_the_previous_write damagedCheckpointRestart/run.sh)
 coupledTest(outputs_open_in_vtk_readers readers/run.sh)
 set_tests_properties(outputs_open_in_vtk_readers PROPERTIES SKIP_RETURN_CODE 77)
 
