@@ -18,7 +18,9 @@ Description
     exactly. Every such file is written crash-safe (a temporary file renamed
     over it); the checkpoint, written last, carries its length and checksum.
     A restart whose start folder's checkpoint is damaged starts from the
-    newest earlier folder with an intact one (selectStartTime.H).
+    newest earlier folder with an intact one (selectStartTime.H). A signal
+    of stopOnSignals (default TERM, USR1) ends the run after its current
+    outer step with the full state written.
 
     Gas off: the mesh is read but no gas equation is solved.
 
@@ -50,6 +52,7 @@ Description
 #include "gasPhase.H"
 #include "percolationStatistics.H"
 #include "stopCondition.H"
+#include "stopSignals.H"
 #include "demRunTime.H"
 #include "demLib/AtomicFile.hpp"
 
@@ -104,6 +107,7 @@ int main(int argc, char *argv[])
         return 0;
     }
 
+    #include "createStopSignals.H"
     #include "readDemCheckpoint.H"
     #include "createDemOutput.H"
     #include "createParticles.H"
@@ -133,6 +137,14 @@ int main(int argc, char *argv[])
         }
 
         demStopped = demStopReason();
+        if (demStopped == stopCondition::none && stopSignals::received())
+        {
+            demStopped = stopCondition::signal;
+            Info<< stopSignals::name(stopSignals::received()).c_str()
+                << " received: stopping at time " << runTime.timeName()
+                << ", the end of this step, with the full state written"
+                << " (stopOnSignals)" << nl << endl;
+        }
         const bool lastStep =
             demStopped != stopCondition::none
          || runTime.value() >= runTime.endTime().value() - 0.5*outerDeltaT;

@@ -15,6 +15,13 @@
             << " in the bed (stopWhen noExitFor " << demStop.noExitFor << ")"
             << endl;
     }
+    else if (demStopped == stopCondition::signal)
+    {
+        Info<< stopSignals::name(stopSignals::received()).c_str()
+            << " received (stopOnSignals): the full state is written at "
+            << runTime.timeName() << "; run percolationFoam again"
+            << " (startFrom latestTime) to continue" << endl;
+    }
     else
     {
         Info<< "endTime";
@@ -74,9 +81,16 @@
         << (
                demStopped == stopCondition::groupEmpty ? "groupEmpty"
              : demStopped == stopCondition::noExit ? "noExit"
+             : demStopped == stopCondition::signal ? "signal"
              : "endTime"
            )
         << nl;
+    if (demStopped == stopCondition::signal)
+    {
+        summary
+            << "stopSignal "
+            << stopSignals::name(stopSignals::received()).c_str() << nl;
+    }
     if (demStopGroupi >= 0)
     {
         summary

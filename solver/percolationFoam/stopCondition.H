@@ -2,7 +2,8 @@
 Description
     Why a run ends before endTime (stopWhen in constant/demProperties): no
     particle of the watched group is left, or none has left for noExitFor
-    seconds (the rest are trapped in the bed).
+    seconds (the rest are trapped in the bed); or a signal of stopOnSignals
+    was received.
 
 \*---------------------------------------------------------------------------*/
 
@@ -16,7 +17,8 @@ enum class stopCondition
 {
     none,       //- not reached: go on
     groupEmpty, //- stopWhen groupEmpty: no particle of the group is left
-    noExit      //- stopWhen noExitFor: none has left for noExitFor seconds
+    noExit,     //- stopWhen noExitFor: none has left for noExitFor seconds
+    signal      //- a signal of stopOnSignals was received
 };
 
 } // End namespace Foam

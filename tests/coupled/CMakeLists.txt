@@ -32,6 +32,7 @@ add_test(NAME gas_off_reproduces_the_dem_only_run
 set_tests_properties(gas_off_reproduces_the_dem_only_run PROPERTIES LABELS coupled TIMEOUT 600)
 coupledTest(restarted_gas_run_continues_to_round_off gasRestart/run.sh)
 coupledTest(damaged_checkpoint_restarts_from_the_previous_write damagedCheckpointRestart/run.sh)
+coupledTest(signal_stops_the_run_with_its_state_written signalStop/run.sh)
 coupledTest(outputs_open_in_vtk_readers readers/run.sh)
 set_tests_properties(outputs_open_in_vtk_readers PROPERTIES SKIP_RETURN_CODE 77)
 

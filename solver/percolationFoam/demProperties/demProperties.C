@@ -4,6 +4,7 @@
 
 #include "demProperties.H"
 #include "checkedDict.H"
+#include "stopSignals.H"
 
 #include "demLib/System.hpp"
 
@@ -70,7 +71,8 @@ Foam::demProperties::demProperties(const Time& runTime)
             IOobject::NO_WRITE
         )
     ),
-    gas_("off")
+    gas_("off"),
+    stopOnSignals_({"TERM", "USR1"})
 {
     const checkedDict top(*this, "");
     top.checkKeywords
@@ -78,7 +80,7 @@ Foam::demProperties::demProperties(const Time& runTime)
         {
             "simulation", "materials", "groups", "walls", "exit",
             "insertion", "particlesFile", "gas", "gasCoeffs", "stopWhen",
-            "percolationStatistics"
+            "percolationStatistics", "stopOnSignals"
         },
         "top level"
     );
@@ -134,6 +136,22 @@ Foam::demProperties::demProperties(const Time& runTime)
             top.subDict("percolationStatistics").dict(),
             runTime.deltaTValue()
         );
+    }
+    if (top.found("stopOnSignals"))
+    {
+        stopOnSignals_ = top.get<wordList>("stopOnSignals");
+        const wordList valid(demSignalNames());
+        for (const word& name : stopOnSignals_)
+        {
+            if (!valid.found(name))
+            {
+                top.error(readerName, "stopOnSignals")
+                    << "Unknown signal " << name << " in stopOnSignals" << nl
+                    << "    valid: " << joined(valid).c_str()
+                    << " (or an empty list: none)" << nl
+                    << exit(FatalIOError);
+            }
+        }
     }
     if (top.found("particlesFile"))
     {

@@ -28,6 +28,7 @@ SourceFiles
 
 #include "IOdictionary.H"
 #include "Time.H"
+#include "wordList.H"
 
 #include <vector>
 
@@ -130,6 +131,10 @@ class demProperties
         //- gasCoeffs (checked when present, used with gas on)
         demGasParams gasParams_;
 
+        //- Signals that stop the run after its current outer step, with
+        //- the full state written (names as in demSignalNames)
+        wordList stopOnSignals_;
+
 
     // Private Member Functions
 
@@ -184,6 +189,7 @@ public:
         const word& gas() const { return gas_; }
         const demGasParams& gasParams() const { return gasParams_; }
         const demStopParams& stopWhen() const { return stop_; }
+        const wordList& stopOnSignals() const { return stopOnSignals_; }
         const demPercolationStatsParams& percolationStatistics() const
         {
             return percolationStats_;
