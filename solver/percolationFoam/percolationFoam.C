@@ -58,6 +58,7 @@ Description
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <omp.h>
 #include <string>

@@ -2,11 +2,14 @@
 // folder (mesh, gas fields, DEM checkpoint), its DEM checkpoint
 // <startTime>/dem/state.bin is checked (length and checksum). If it is
 // damaged (a write cut short by a kill or a full disk, a bad copy), or
-// missing from a folder that a run wrote (uniform/time, or a temporary
-// checkpoint left by a cut write), the run starts instead from the newest
+// missing from a folder that a run wrote (uniform/time, a temporary
+// checkpoint left by a cut write, or an empty folder after the start of the
+// case), the run starts instead from the newest
 // earlier time folder whose checkpoint is intact, DEM and gas fields alike,
 // and says so. It never starts afresh on its own: with no intact earlier
-// checkpoint it stops, naming what it found. Nothing is removed; the later
+// checkpoint it stops, naming what it found; only when the run was cut in
+// its very first write (no checkpoint anywhere before) does it start from
+// that run's beginning, saying so. Nothing is removed; the later
 // folders are overwritten as the run reaches their times again.
 {
     const fileName startCheckpoint(demOutput::checkpointPath(runTime));
@@ -25,13 +28,33 @@
         return std::string();
     };
 
+    // Whether a file is in dir or below
+    std::function<bool(const fileName&)> hasAnyFile =
+        [&hasAnyFile](const fileName& dir)
+    {
+        if (readDir(dir, fileName::FILE, false).size())
+        {
+            return true;
+        }
+        for (const fileName& sub : readDir(dir, fileName::DIRECTORY))
+        {
+            if (hasAnyFile(dir/sub))
+            {
+                return true;
+            }
+        }
+        return false;
+    };
+
     std::string problem;
+    bool cutWrite = false;      // no checkpoint: a write cut before it
     if (isFile(startCheckpoint))
     {
         problem = checkpointProblem(startCheckpoint);
     }
     else if (isFile(dem::temporaryName(startCheckpoint)))
     {
+        cutWrite = true;
         problem =
             startCheckpoint + ": missing; "
           + dem::temporaryName(startCheckpoint)
@@ -40,24 +63,22 @@
     else if (isFile(runTime.timePath()/"uniform"/"time"))
     {
         // Written by a run (OpenFOAM's uniform/time) without a checkpoint:
-        // a write cut short between the gas fields and the checkpoint (the
-        // checkpoint is written last), if an earlier write has one
-        for (const instant& t : runTime.times())
-        {
-            if
-            (
-                t.value() < runTime.value() - 1e-9*runTime.deltaTValue()
-             && isFile(runTime.path()/t.name()/"dem"/"state.bin")
-            )
-            {
-                problem =
-                    startCheckpoint + ": missing, although "
-                  + runTime.timeName() + "/uniform/time says a run wrote"
-                    " this folder and earlier folders hold a checkpoint:"
-                    " the write was cut short";
-                break;
-            }
-        }
+        // a write cut short between OpenFOAM's fields and the checkpoint
+        // (written last)
+        cutWrite = true;
+        problem =
+            startCheckpoint + ": missing, although "
+          + runTime.timeName() + "/uniform/time says a run wrote this"
+            " folder: the write was cut short before its checkpoint";
+    }
+    else if (runTime.value() > 0 && !hasAnyFile(runTime.timePath()))
+    {
+        // An empty folder (no file in it or below): a write cut right after
+        // OpenFOAM created the folder
+        cutWrite = true;
+        problem =
+            runTime.timePath() + ": empty (no checkpoint, no field): the"
+            " write was cut short right after the folder was created";
     }
 
     if (!problem.empty())
@@ -100,7 +121,46 @@
             }
         }
 
-        if (found < 0)
+        // None, and no checkpoint at all before a cut write: the run had
+        // not completed its first write, so the beginning is where it
+        // started: the newest earlier folder that no run wrote (the initial
+        // fields, e.g. 0/), else time 0
+        bool fromBeginning = false;
+        instant beginning(0, "0");
+        if (found < 0 && cutWrite && alsoDamaged.empty())
+        {
+            bool anyCheckpoint = false;
+            label initial = -1;
+            for (label i = 0; i < times.size(); ++i)
+            {
+                if
+                (
+                    times[i].name() == runTime.constant()
+                 || !(times[i].value() < tStart - 1e-9*runTime.deltaTValue())
+                )
+                {
+                    continue;
+                }
+                const fileName dir(runTime.path()/times[i].name());
+                anyCheckpoint = anyCheckpoint
+                 || isFile(dir/"dem"/"state.bin")
+                 || isFile(dem::temporaryName(dir/"dem"/"state.bin"));
+                if (!isFile(dir/"uniform"/"time"))
+                {
+                    initial = i;
+                }
+            }
+            if (!anyCheckpoint && (initial >= 0 || tStart > 0))
+            {
+                fromBeginning = true;
+                if (initial >= 0)
+                {
+                    beginning = times[initial];
+                }
+            }
+        }
+
+        if (found < 0 && !fromBeginning)
         {
             FatalErrorInFunction
                 << "Cannot restart at time " << runTime.timeName() << ":"
@@ -117,14 +177,29 @@
         }
 
         const word damagedTime(runTime.timeName());
-        runTime.moveStartTo(times[found]);
-        Info<< "Restart: starting from time " << runTime.timeName()
-            << " instead of " << damagedTime << ", the newest time folder"
-            << " with an intact checkpoint (" << runTime.timeName()
-            << "/dem/state.bin; the OpenFOAM fields are read from "
-            << runTime.timeName() << " too)." << nl
-            << "    Nothing is removed: the later folders are kept, and those"
-            << " at write times are rewritten as the run reaches them."
-            << nl << endl;
+        if (fromBeginning)
+        {
+            runTime.moveStartTo(beginning);
+            Info<< "Restart: no earlier folder holds a checkpoint: the run"
+                << " that wrote " << damagedTime << " was stopped in its"
+                << " first write. Starting from its beginning, time "
+                << runTime.timeName() << " (the particles are prepared"
+                << " again, as in that run)." << nl
+                << "    Nothing is removed: the later folders are kept and"
+                << " rewritten as the run reaches them." << nl << endl;
+        }
+        else
+        {
+            runTime.moveStartTo(times[found]);
+            Info<< "Restart: starting from time " << runTime.timeName()
+                << " instead of " << damagedTime << ", the newest time"
+                << " folder with an intact checkpoint ("
+                << runTime.timeName() << "/dem/state.bin; the OpenFOAM"
+                << " fields are read from " << runTime.timeName()
+                << " too)." << nl
+                << "    Nothing is removed: the later folders are kept, and"
+                << " those at write times are rewritten as the run reaches"
+                << " them." << nl << endl;
+        }
     }
 }

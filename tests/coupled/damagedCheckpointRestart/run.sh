@@ -16,6 +16,11 @@
 #   two     0.3 cut, 0.25 with a bit flipped: restarts from 0.2; the same
 #   tmp     0.3/dem/state.bin missing, state.bin.tmp there (a write cut
 #           before its rename): restarts from 0.25; the same
+#   empty   0.3 an empty folder (a write cut right after OpenFOAM created
+#           it): restarts from 0.25; the same
+#   first   only 0.05, without its checkpoint (the first write cut between
+#           uniform/time and the checkpoint): starts from the beginning,
+#           time 0, and ends as the uninterrupted run
 #   none    every checkpoint cut: stops with an error naming the file, the
 #           restart it could not find, and nothing changed (no file removed)
 # Gas on (the fixed bed of fixed_bed_pressure_drop_follows_ergun to 0.16 s,
@@ -112,6 +117,27 @@ dir=$(restartCopy tmp)
 mv "$dir/0.3/dem/state.bin" "$dir/0.3/dem/state.bin.tmp"
 cutInHalf "$dir/0.3/dem/state.bin.tmp"
 expectRestart "$dir" 0.3 0.25
+
+# empty: the write cut right after OpenFOAM created the folder
+dir=$(restartCopy empty)
+rm -rf "$dir/0.3"/*
+expectRestart "$dir" 0.3 0.25
+
+# first: the first write cut before its checkpoint (0.05 holds uniform/time
+# only, no later folder): no checkpoint to restart from, so the run starts
+# from its beginning (time 0), as the first run did
+dir=$(restartCopy first)
+for d in "$dir"/[0-9]*; do [ "$(basename "$d")" = 0.05 ] || rm -rf "$d"; done
+rm -r "$dir/0.05/dem"
+(cd "$dir" && . "$top/etc/openfoamEnv.sh" run && percolationFoam > log.percolationFoam 2>&1) ||
+    fail "first: the run failed (see $dir/log.percolationFoam)"
+grep -q "the run that wrote 0.05 was stopped in its first write. Starting from its beginning, time 0 " "$dir/log.percolationFoam" ||
+    fail "first: $dir/log.percolationFoam does not say that it starts from the beginning"
+grep -q "Create mesh for time = 0\$" "$dir/log.percolationFoam" || fail "first: OpenFOAM did not start at 0"
+cmp "$full/$endTime/dem/state.bin" "$dir/$endTime/dem/state.bin" ||
+    fail "first: the final checkpoints differ from the uninterrupted run's"
+cmp "$full/VTK/particles.pvd" "$dir/VTK/particles.pvd" || fail "first: the .pvd differs from the uninterrupted run's"
+echo "first: the first write cut: started from the beginning, final state equal to the uninterrupted run's"
 
 # none: no intact checkpoint anywhere
 dir=$(restartCopy none)

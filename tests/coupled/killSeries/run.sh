@@ -50,8 +50,8 @@ while [ "$done" -eq 0 ]; do
     (cd "$k" && . "$top/etc/openfoamEnv.sh" run && exec percolationFoam > "$log" 2>&1) &
     pid=$!
     if [ "$n" -lt "$kills" ]; then
-        # 0.05 to 1 s after the start
-        delay=$(awk -v r="$RANDOM" 'BEGIN { printf "%.3f", 0.05 + 0.95 * r / 32767 }')
+        # 0.05 to 0.6 s after the start
+        delay=$(awk -v r="$RANDOM" 'BEGIN { printf "%.3f", 0.05 + 0.55 * r / 32767 }')
         sleep "$delay"
     fi
     if [ "$n" -lt "$kills" ] && kill -KILL "$pid" 2>/dev/null; then
@@ -75,7 +75,7 @@ while [ "$done" -eq 0 ]; do
         if grep -q "cannot be used" "$log"; then
             fallbacks=$((fallbacks + 1))
             echo "    run $runs: $(grep -A1 'cannot be used' "$log" | tail -n 1 | sed 's/^ *//')"
-            echo "    run $runs: $(grep '^Restart: starting from' "$log" | cut -c1-60)"
+            echo "    run $runs: $(grep '^Restart: ' "$log" | cut -c1-100)"
         fi
     fi
     [ "$runs" -lt $((kills + 20)) ] || fail "more than $((kills + 20)) runs"
