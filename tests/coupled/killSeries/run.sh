@@ -1,15 +1,17 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
 # killSeries: the small percolation case (support.sh smallPercolationCase)
-# run to its endTime (3 s) and written at every outer step (writeInterval 1,
-# so that a good share of the run is spent writing), killed with SIGKILL at random instants again and
-# again, each time run again (startFrom latestTime), until it ends. Pass:
-# every run after a kill starts (from its latest time folder, or from an
-# earlier one when the kill cut the latest write), no run starts afresh,
-# every .vtp the .pvd lists is whole, and the final checkpoint and .vtp
-# equal an uninterrupted run's byte for byte. Prints each kill, where the
-# next run started, and the counts. Not part of ctest (about 1 to 2
-# minutes); its result is in docs/reliability.md.
+# run to its endTime (3 s) and written at every outer step (writeInterval
+# 1, so that a good share of the run is spent writing), killed with SIGKILL
+# at random instants again and again, each time run again (startFrom
+# latestTime), until it ends. Pass: every run after a kill starts (from its
+# latest time folder, or from an earlier one when the kill cut the latest
+# write), no run starts afresh while a checkpoint exists, every .vtp the
+# .pvd lists is whole, and the final checkpoint and .vtp equal an
+# uninterrupted run's byte for byte. Prints each kill, where the next run
+# started, and the counts. Not part of ctest (15 to 40 s; about 200 MB in
+# runDir: a .vtp and a checkpoint per step, twice); its result is in
+# docs/reliability.md.
 #
 #   run.sh [kills] [runDir]    kills: default 20; runDir: default mktemp
 #   KILL_SEED=n                the seed of the random instants (default 1)
