@@ -15,7 +15,12 @@ Description
     progress and, at write times, writes the particles
     (VTK/particles_<timeIndex>.vtp, VTK/particles.pvd) and a checkpoint
     (<time>/dem/state.bin) from which a run started at that time continues
-    exactly.
+    exactly. Every such file is written crash-safe (a temporary file renamed
+    over it); the checkpoint, written last, carries its length and checksum.
+    A restart whose start folder's checkpoint is damaged starts from the
+    newest earlier folder with an intact one (selectStartTime.H). A signal
+    of stopOnSignals (default TERM, USR1) ends the run after its current
+    outer step with the full state written.
 
     Gas off: the mesh is read but no gas equation is solved.
 
@@ -47,9 +52,13 @@ Description
 #include "gasPhase.H"
 #include "percolationStatistics.H"
 #include "stopCondition.H"
+#include "stopSignals.H"
+#include "demRunTime.H"
+#include "demLib/AtomicFile.hpp"
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <omp.h>
 #include <string>
@@ -86,7 +95,8 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCaseLists.H"
-    #include "createTime.H"
+    #include "createDemTime.H"
+    #include "selectStartTime.H"
     #include "createMesh.H"
     #include "createFields.H"
     #include "setDemTimeStep.H"
@@ -98,6 +108,7 @@ int main(int argc, char *argv[])
         return 0;
     }
 
+    #include "createStopSignals.H"
     #include "readDemCheckpoint.H"
     #include "createDemOutput.H"
     #include "createParticles.H"
@@ -127,6 +138,14 @@ int main(int argc, char *argv[])
         }
 
         demStopped = demStopReason();
+        if (demStopped == stopCondition::none && stopSignals::received())
+        {
+            demStopped = stopCondition::signal;
+            Info<< stopSignals::name(stopSignals::received()).c_str()
+                << " received: stopping at time " << runTime.timeName()
+                << ", the end of this step, with the full state written"
+                << " (stopOnSignals)" << nl << endl;
+        }
         const bool lastStep =
             demStopped != stopCondition::none
          || runTime.value() >= runTime.endTime().value() - 0.5*outerDeltaT;
@@ -142,11 +161,13 @@ int main(int argc, char *argv[])
         }
         else
         {
+            // The gas fields first, the DEM checkpoint last: an intact
+            // checkpoint in a time folder means the folder is complete
+            runTime.write();
             if (runTime.writeTime())
             {
                 demOut.write(demSystem);
             }
-            runTime.write();
         }
 
         runTime.printExecutionTime(Info);
