@@ -58,26 +58,43 @@ TEST(DragLaws, SingleSphereFollowsStandardDragCurve)
     }
 }
 
-TEST(DragLaws, DiFeliceCrowdingFactorIsEpsToMinusChi)
+TEST(DragLaws, DiFeliceForceIsThePublishedCorrelation)
 {
-    // Di Felice (1994): F(eps, u) = 1/2 rho Cd(Re_s) (pi d^2/4) (eps u)^2 eps^-chi(Re_s):
-    // at the same superficial slip eps u, the force is eps^-chi times the
-    // isolated sphere's, i.e. beta(eps, u) / beta(1, eps u) = eps^(1 - chi).
+    // Di Felice (1994), Int. J. Multiphase Flow 20, 153, eqs. (6), (8), (10):
+    //   F = 1/2 rho Cd(Re_s) (pi d^2/4) (eps u)^2 eps^(-chi),
+    //   Cd = (0.63 + 4.8 / sqrt(Re_s))^2 (Dallavalle), Re_s = rho d eps u / mu,
+    //   chi = 3.7 - 0.65 exp(-(1.5 - log10 Re_s)^2 / 2),
+    // u the interstitial slip (eps u the superficial one), evaluated here
+    // from the paper, not from demLib, over the voidages of packed and
+    // loosened beds and Re_s from creeping to inertial flow. The same
+    // formula in other operations: agreement to round-off (1e-12). A chi
+    // whose Gaussian has another width (exp(-0.3 (...)^2) instead of
+    // exp(-0.5 (...)^2)) is up to 10 % off at eps = 0.4, Re_s ~ 1.
     const double d = 1e-3;
-    const double eps = 0.4;
-    for (double u : {0.01, 1.0, 200.0})
+    for (double eps : {0.4, 0.5, 0.6, 0.7})
     {
-        const double reS = air.density * d * eps * u / air.viscosity;
-        const double ratio = dragCoefficient(DragLaw::diFelice, air, d, u, eps)
-                             / dragCoefficient(DragLaw::diFelice, air, d, eps * u, 1.0);
-        EXPECT_NEAR(ratio / std::pow(eps, 1 - diFeliceChi(reS)), 1.0, 1e-12) << "u = " << u;
+        for (double reS : {0.1, 0.3, 1.0, 3.0, 10.0, 31.6, 100.0, 300.0, 1000.0})
+        {
+            const double u = reS * air.viscosity / (air.density * d * eps);
+            const double chi = 3.7 - 0.65 * std::exp(-std::pow(1.5 - std::log10(reS), 2) / 2.0);
+            const double cd = std::pow(0.63 + 4.8 / std::sqrt(reS), 2);
+            const double force =
+                0.5 * air.density * cd * (M_PI * d * d / 4.0) * std::pow(eps * u, 2) * std::pow(eps, -chi);
+            const double beta = dragCoefficient(DragLaw::diFelice, air, d, u, eps);
+            EXPECT_NEAR(beta * u / force, 1.0, 1e-12) << "eps = " << eps << ", Re_s = " << reS;
+        }
     }
-    // Against the isolated sphere at the interstitial slip,
-    // eps^(2 - chi), about 5 at eps = 0.4 with chi = 3.7
-    EXPECT_NEAR(std::pow(eps, 2 - 3.7), 4.74, 0.01);
-    // chi: 3.7 far from Re = 10^1.5, 3.05 at it (Di Felice's Fig.)
+}
+
+TEST(DragLaws, DiFeliceExponentHasThePublishedValues)
+{
+    // chi: 3.7 far from Re = 10^1.5, 3.7 - 0.65 = 3.05 at it (Di Felice's Fig. 3)
     EXPECT_NEAR(diFeliceChi(std::pow(10.0, 1.5)), 3.05, 1e-12);
     EXPECT_NEAR(diFeliceChi(1e-6), 3.7, 1e-6);
+    EXPECT_NEAR(diFeliceChi(1e8), 3.7, 1e-6);
+    // one decade from the minimum: 3.7 - 0.65 exp(-1/2)
+    EXPECT_NEAR(diFeliceChi(std::pow(10.0, 0.5)), 3.7 - 0.65 * 0.6065306597126334, 1e-12);
+    EXPECT_NEAR(diFeliceChi(std::pow(10.0, 2.5)), 3.7 - 0.65 * 0.6065306597126334, 1e-12);
 }
 
 TEST(DragLaws, GidaspowFixedBedGivesErgunPressureDrop)
