@@ -3,8 +3,10 @@
 // kernel evaluates both sides of its selects in every lane, so it must mask
 // the exceptions itself and leave the caller's traps and flags as they were.
 // A frictional, damped pack with fines, both rolling models, is stepped with
-// the traps enabled: the test process dies with SIGFPE if a lane traps, and
-// no invalid/divide-by-zero flag may be left raised on return.
+// the traps enabled: the test process dies with SIGFPE if a lane traps, no
+// invalid/divide-by-zero flag may be left raised on return, and the run is
+// the same as without traps, bit for bit (masking the exceptions must not
+// change a result: same positions, velocities, spins and time).
 #include "TestSupport.hpp"
 
 #include "demLib/System.hpp"
@@ -60,20 +62,37 @@ class FloatingPointTraps : public ::testing::TestWithParam<std::string>
 
 } // namespace
 
-TEST_P(FloatingPointTraps, PackSettlesWithTrapsOnAndLeavesNoFlagRaised)
+TEST_P(FloatingPointTraps, PackSettlesWithTrapsOnAsWithoutAndLeavesNoFlagRaised)
 {
 #if defined(__GLIBC__)
-    auto s = pack(dem::rollingModelFromName(GetParam(), "rollingModel"));
+    const dem::RollingModel rolling = dem::rollingModelFromName(GetParam(), "rollingModel");
+    const long steps = 9000; // 0.156 s: the pack lands on the floor at 0.14 s, fines thrown in
+    auto free = pack(rolling);
+    free->step(steps);
+    auto s = pack(rolling);
     std::feclearexcept(FE_ALL_EXCEPT);
     feenableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
-    s->step(6000); // 0.1 s: pouring onto the floor, fines thrown in
+    s->step(steps);
     const bool invalid = std::fetestexcept(FE_INVALID) != 0;
     const bool divByZero = std::fetestexcept(FE_DIVBYZERO) != 0;
     fedisableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
     EXPECT_FALSE(invalid) << "an invalid-operation flag leaked out of demLib";
     EXPECT_FALSE(divByZero) << "a division-by-zero flag leaked out of demLib";
-    EXPECT_GT(s->kineticEnergy(-1), 0.0);
-    EXPECT_GT(s->time(), 0.0);
+    // the run did something: the particles move, touch each other and the floor
+    EXPECT_GT(free->kineticEnergy(-1), 0.0);
+    EXPECT_GT(free->stats().activeContacts, 0u);
+    EXPECT_GT(free->stats().wallContacts, 0u);
+    EXPECT_EQ(s->time(), free->time());
+    const dem::Particles& a = s->particles();
+    const dem::Particles& b = free->particles();
+    ASSERT_EQ(a.size(), b.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        differ += (a.x[i].array() != b.x[i].array()).any() || (a.v[i].array() != b.v[i].array()).any()
+                  || (a.omega[i].array() != b.omega[i].array()).any();
+    }
+    EXPECT_EQ(differ, 0u) << "particles whose state differs from the run without traps";
 #else
     GTEST_SKIP() << "feenableexcept is glibc's";
 #endif
