@@ -84,6 +84,13 @@ TEST(WallContact, InsideOfCylinderPushesTowardsTheAxis)
     // beyond the axial extent: no wall
     s.addParticle(0, diameter, cyl.point + Vec3(cyl.radius, 0, 0.12));
     expected.push_back(Vec3::Zero());
+    // just beyond either end (by half a radius, within reach of the wall's
+    // neighbour test), pressed 2e-5 m into the wall's surface: no wall there
+    for (const double z : {cyl.axialMax + 0.5 * radius, cyl.axialMin - 0.5 * radius})
+    {
+        s.addParticle(0, diameter, cyl.point + Vec3(0, cyl.radius - radius + 2e-5, z));
+        expected.push_back(Vec3::Zero());
+    }
     expectForces(s, expected);
 }
 
