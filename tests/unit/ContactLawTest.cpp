@@ -204,6 +204,34 @@ TEST(TangentialHistory, ZhuYuForceAtHalfTheSlipDisplacement)
     EXPECT_NEAR(r.tangential.z(), 0.0, 1e-15);
 }
 
+TEST(TangentialHistory, TangentialDampingMatchesFormula)
+{
+    // Sticking at delta_t = delta_t,max / 4 (after this step's increment
+    // vt dt), moving at vt = 0.01 m/s along y: Ft = -(Fct delta_t_hat + Fdt),
+    // Fct = mu_s |Fcn| (1 - (1 - s)^(3/2)), Fdt = ct (6 mu_s m* |Fcn| sqrt(1 - s)
+    // / delta_t,max)^(1/2) vt, s = delta_t / delta_t,max (docs/design.md,
+    // section 2.1), evaluated here from the numbers (0.046 N and 0.020 N:
+    // their sum below the Coulomb cap mu_s |Fcn| = 0.13 N).
+    const auto c = glassPair();
+    const Vec3 n(0, 0, 1);
+    const double delta = 2e-5, vt = 0.01, dt = 1e-7;
+    auto g = geometry(n, delta, Vec3(0, vt, 0));
+    const double dtMax = c.muS * c.tangentialRatio * delta;
+    dem::ContactHistory h;
+    h.tangential = Vec3(0, 0.25 * dtMax - vt * dt, 0);
+    const auto r = dem::contactForce(g, c, h, dt);
+    const double fcn = 4.0 / 3.0 * c.eStar * std::sqrt(g.rStar * delta) * delta;
+    const double sr = 0.25;
+    const double fct = c.muS * fcn * (1 - std::pow(1 - sr, 1.5));
+    const double fdt = c.ct * std::sqrt(6 * c.muS * g.mStar * fcn * std::sqrt(1 - sr) / dtMax) * vt;
+    EXPECT_NEAR(h.tangential.y(), 0.25 * dtMax, 1e-12 * dtMax);
+    EXPECT_NEAR(r.tangential.y(), -(fct + fdt), 1e-12 * (fct + fdt))
+        << "elastic " << fct << " N, damping " << fdt << " N";
+    EXPECT_NEAR(r.tangential.x(), 0.0, 1e-15);
+    // the damping part is a good fraction of the force here
+    EXPECT_GT(fdt, 0.1 * fct);
+}
+
 TEST(TangentialHistory, InitialStiffnessIsMindlinNoSlip)
 {
     // For delta_t << delta_t,max: Ft = 1.5 mu_s |Fcn| delta_t / delta_t,max
@@ -266,4 +294,24 @@ TEST(RollingResistance, EpsdSpringStiffnessAndLimit)
     const Vec3 m2 = dem::epsdRolling(g, c, fcn, h2, 1e-3);
     EXPECT_NEAR(m2.norm(), c.muR * fcn, 1e-12 * c.muR * fcn);
     EXPECT_LT(m2.y(), 0.0);
+}
+
+TEST(RollingResistance, EpsdDoesNotResistTwisting)
+{
+    // The EPSD spring and dashpot act on the rolling part of omega_i - omega_j
+    // only (normal to n): a twist about the normal loads nothing, and of a
+    // rolling + twisting spin only the rolling part (x, y) is resisted.
+    const auto c = glassPair();
+    const double fcn = 0.5;
+    auto g = geometry(Vec3(0, 0, 1), 1e-5, Vec3::Zero());
+    g.omegaRel = Vec3(0, 0, 5.0);
+    dem::ContactHistory h;
+    EXPECT_EQ(dem::epsdRolling(g, c, fcn, h, 1e-6).norm(), 0.0);
+    EXPECT_EQ(h.rolling.norm(), 0.0);
+    g.omegaRel = Vec3(0.1, 0, 5.0);
+    dem::ContactHistory h2;
+    const Vec3 m = dem::epsdRolling(g, c, fcn, h2, 1e-6);
+    EXPECT_EQ(m.z(), 0.0);
+    EXPECT_EQ(h2.rolling.z(), 0.0);
+    EXPECT_LT(m.x(), 0.0);
 }

@@ -202,3 +202,121 @@ TEST(ConstantTorqueRolling, CreepsOnSlopeBelowThreshold)
         EXPECT_LT(creep / (radius * a), 1.6) << "dt = " << step << ": creep " << creep << " m/s";
     }
 }
+
+namespace
+{
+
+class EpsdDamping : public ::testing::TestWithParam<std::string>
+{
+};
+
+} // namespace
+
+TEST_P(EpsdDamping, RollingOscillationDecaysAtTheDampingRatioEtaR)
+{
+    // A ball rolling slowly on flat ground (floor, or the top of a frozen
+    // sphere of radius 1 m: flat to 5e-4 at this scale) below the EPSD limit:
+    // the spring kr and the dashpot 2 eta_r sqrt(I* kr) act on the rotation
+    // about the contact point, of inertia I_c = I + m R^2 = 1.4 m R^2 when the
+    // ball does not slip, so the rolling angle oscillates with damping ratio
+    // zeta = eta_r when I* = I_c, the choice of the model (I* about the
+    // contact point). Successive extrema of the spin then have the ratio
+    // -exp(-pi zeta / sqrt(1 - zeta^2)) = -0.373 for eta_r = 0.3 (period 2 pi
+    // sqrt(I_c / kr) / sqrt(1 - zeta^2) = 56 ms). v0 = 1 mm/s keeps the
+    // spring at 17 % of its limit mu_r |Fcn|. Measured: -0.3770 on the floor,
+    // -0.3769 on the sphere, over each of the first two half periods (1.2 %
+    // above: the compliance of the tangential spring); tolerance 3 %.
+    // With I* about the centre (0.4 m R^2) zeta would be 0.16 and the ratio 0.60.
+    const bool floor = GetParam() == "floor";
+    auto mat = demTest::material("glass", youngModulus, poisson, density, muS, muR, 0.3);
+    auto sim = demTest::simulation(Vec3(0, 0, -g), dt, dem::RollingModel::epsd);
+    sim.domainMin = Vec3(-1, -1, -2.5);
+    dem::GroupParams base = demTest::group("base", "glass", 2.0);
+    base.frozen = true;
+    std::vector<dem::WallParams> walls;
+    if (floor)
+    {
+        walls.push_back(demTest::plane("floor", "glass", Vec3::Zero(), Vec3(0, 0, 1)));
+    }
+    dem::System s(sim, {mat}, {demTest::group("ball", "glass", diameter), base}, walls);
+    if (!floor)
+    {
+        s.addParticle(1, 2.0, Vec3(0, 0, -1));
+    }
+    const double v0 = 1e-3;
+    const double delta = staticOverlap(mass * g); // R* differs from R by 0.5 % on the sphere
+    s.addParticle(0, diameter, Vec3(0, 0, radius - delta), Vec3(v0, 0, 0), Vec3(0, v0 / radius, 0));
+    const std::size_t i = s.particles().size() - 1;
+    std::vector<double> extrema;
+    double prev2 = 0, prev = s.particles().omega[i].y();
+    for (long k = 0; k < long(0.2 / dt) && extrema.size() < 3; ++k)
+    {
+        s.step();
+        const double w = s.particles().omega[i].y();
+        if (k > 1 && (prev - prev2) * (w - prev) < 0 && std::abs(prev) > 0.05 * v0 / radius)
+        {
+            extrema.push_back(prev);
+        }
+        prev2 = prev;
+        prev = w;
+    }
+    ASSERT_GE(extrema.size(), 3u);
+    const double expected = -std::exp(-M_PI * 0.3 / std::sqrt(1 - 0.09));
+    for (std::size_t k = 0; k + 1 < extrema.size(); ++k)
+    {
+        EXPECT_NEAR(extrema[k + 1] / extrema[k] / expected, 1.0, 0.03)
+            << "extrema " << extrema[k] << ", " << extrema[k + 1] << " rad/s";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Partners, EpsdDamping, ::testing::Values("floor", "frozenSphere"));
+
+TEST(RollingResistance, TheRollingTorqueOfAPairIsEqualAndOppositeOnItsTwoSpheres)
+{
+    // Two free spheres (no gravity, no walls) hit obliquely while spinning
+    // against each other. The rolling torque acts as +M on one and -M on the
+    // other, so it leaves the total angular momentum L = sum (m x cross v
+    // + I omega) unchanged. What does change L is the lever arm of the
+    // tangential force: the torques R n x Ft use the radii, not the distance
+    // d = Ri + Rj - delta, so dL/dt = delta n x Ft, at most delta_max mu_s |Fcn|
+    // (here below 1e-2 of the rolling torque mu_r |Fcn|: delta_max < 3e-6 m,
+    // mu_s = 0.3, mu_r = 5e-4 m). Linear momentum is conserved to round-off.
+    // Measured: 0.17 % of the rolling torque's impulse mu_r int |Fcn| dt (both
+    // models); tolerance 2 %, which a torque of the same sign on both would
+    // change by 200 %.
+    for (dem::RollingModel model : {dem::RollingModel::constantTorque, dem::RollingModel::epsd})
+    {
+        auto mat = demTest::material("glass", youngModulus, poisson, density, muS, muR, 0.3);
+        auto sim = demTest::simulation(Vec3::Zero(), dt, model);
+        dem::System s(sim, {mat}, {demTest::group("ball", "glass", diameter)}, {});
+        s.addParticle(0, diameter, Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0, 30, 10));
+        s.addParticle(0, diameter, Vec3(diameter + 1e-4, 0.3 * radius, 0), Vec3(-0.1, 0, 0), Vec3(5, -30, 0));
+        const double inertia = 0.4 * mass * radius * radius;
+        auto momentum = [&]()
+        {
+            const auto& p = s.particles();
+            return Vec3(mass * (p.v[0] + p.v[1]));
+        };
+        auto angularMomentum = [&]()
+        {
+            const auto& p = s.particles();
+            return Vec3(mass * (p.x[0].cross(p.v[0]) + p.x[1].cross(p.v[1])) + inertia * (p.omega[0] + p.omega[1]));
+        };
+        const Vec3 p0 = momentum();
+        const Vec3 l0 = angularMomentum();
+        double normalImpulse = 0;
+        bool touched = false;
+        for (long k = 0; k < 20000 && !(touched && s.stats().activeContacts == 0); ++k)
+        {
+            s.step();
+            touched = touched || s.stats().activeContacts > 0;
+            normalImpulse += s.particles().contactForce[0].norm() * dt; // within 5 % of int |Fcn| dt
+        }
+        ASSERT_TRUE(touched);
+        EXPECT_LE((momentum() - p0).norm(), 1e-12 * mass * 0.1);
+        const double rollingImpulse = muR * normalImpulse;
+        EXPECT_LE((angularMomentum() - l0).norm(), 0.02 * rollingImpulse)
+            << dem::rollingModelNames()[std::size_t(model)] << ": change " << (angularMomentum() - l0).transpose()
+            << " N m s, rolling impulse " << rollingImpulse << " N m s";
+    }
+}
