@@ -1,6 +1,8 @@
 // Drag correlations against published results derived outside the code:
 // Stokes' law, the Turton-Levenspiel fit of the standard drag curve, Ergun's
-// and Carman-Kozeny's packed-bed pressure drops.
+// and Carman-Kozeny's packed-bed pressure drops, and the published
+// correlations (Di Felice, Gidaspow's two branches, Beetstra) evaluated in
+// the tests from the papers' formulas.
 
 #include "demLib/DragLaws.hpp"
 #include "demLib/Error.hpp"
@@ -112,6 +114,60 @@ TEST(DragLaws, GidaspowFixedBedGivesErgunPressureDrop)
         const double ergun = 150 * std::pow(1 - eps, 2) * air.viscosity * U / (std::pow(eps, 3) * d * d)
                              + 1.75 * (1 - eps) * air.density * U * U / (std::pow(eps, 3) * d);
         EXPECT_NEAR(dpdz / ergun, 1.0, 1e-12) << "U = " << U;
+    }
+}
+
+TEST(DragLaws, GidaspowDiluteBranchIsWenYuAboveEpsPointEight)
+{
+    // Gidaspow (1994): eps >= 0.8, Wen & Yu: K = 3/4 Cd eps (1 - eps) rho |u - v| / d eps^-2.65,
+    // Cd = 24 / Re_s (1 + 0.15 Re_s^0.687), Re_s = rho d eps |u - v| / mu (Cd = 0.44
+    // above Re_s = 1000); below 0.8, Ergun: K = 150 (1 - eps)^2 mu / (eps d^2)
+    // + 1.75 (1 - eps) rho |u - v| / d. beta = K V_p / (1 - eps), evaluated here
+    // from the paper; the same formulas in other operations: 1e-12.
+    const double d = 1e-3;
+    const double vp = M_PI * d * d * d / 6;
+    for (double eps : {0.5, 0.79, 0.81, 0.85, 0.95})
+    {
+        for (double reS : {0.1, 1.0, 10.0, 100.0, 500.0})
+        {
+            const double u = reS * air.viscosity / (air.density * d * eps);
+            double k = 0;
+            if (eps < 0.8)
+            {
+                k = 150 * std::pow(1 - eps, 2) * air.viscosity / (eps * d * d) + 1.75 * (1 - eps) * air.density * u / d;
+            }
+            else
+            {
+                const double cd = 24 / reS * (1 + 0.15 * std::pow(reS, 0.687));
+                k = 0.75 * cd * eps * (1 - eps) * air.density * u / d * std::pow(eps, -2.65);
+            }
+            const double beta = dragCoefficient(DragLaw::gidaspow, air, d, u, eps);
+            EXPECT_NEAR(beta / (k * vp / (1 - eps)), 1.0, 1e-12) << "eps = " << eps << ", Re_s = " << reS;
+        }
+    }
+}
+
+TEST(DragLaws, BeetstraIsThePublishedCorrelationAtFiniteReynoldsNumber)
+{
+    // Beetstra, van der Hoef, Kuipers (2007), AIChE J. 53, 489, eq. (22), phi = 1 - eps:
+    //   F = 10 phi / eps^2 + eps^2 (1 + 1.5 sqrt(phi))
+    //     + 0.413 Re / (24 eps^2) (1/eps + 3 eps phi + 8.4 Re^-0.343) / (1 + 10^(3 phi) Re^(-(1 + 4 phi)/2)),
+    // F = F_d / (3 pi mu d eps |u - v|), Re = rho d eps |u - v| / mu; evaluated
+    // here from the paper over eps 0.4-0.9 and Re 1-1000 (1e-12).
+    const double d = 1e-3;
+    for (double eps : {0.4, 0.55, 0.7, 0.9})
+    {
+        const double phi = 1 - eps;
+        for (double re : {1.0, 10.0, 100.0, 1000.0})
+        {
+            const double u = re * air.viscosity / (air.density * d * eps);
+            const double f = 10 * phi / (eps * eps) + eps * eps * (1 + 1.5 * std::sqrt(phi))
+                             + 0.413 * re / (24 * eps * eps) * (1 / eps + 3 * eps * phi + 8.4 * std::pow(re, -0.343))
+                                   / (1 + std::pow(10, 3 * phi) * std::pow(re, -(1 + 4 * phi) / 2));
+            const double force = 3 * M_PI * air.viscosity * d * eps * u * f;
+            const double beta = dragCoefficient(DragLaw::beetstra, air, d, u, eps);
+            EXPECT_NEAR(beta * u / force, 1.0, 1e-12) << "eps = " << eps << ", Re = " << re;
+        }
     }
 }
 
