@@ -48,10 +48,29 @@ bool names(const std::string& keyword, const std::string& owner, const std::stri
 
 } // namespace
 
-TEST(ParameterValidation, ValidParametersAreAccepted)
+TEST(ParameterValidation, ValidParametersAreAcceptedAndKept)
 {
-    Case s;
-    EXPECT_NO_THROW(s.build());
+    Case c;
+    dem::System s(c.sim, c.materials, c.groups, c.walls, c.exit);
+    // the System runs with the values it was given (none replaced by a default)
+    EXPECT_EQ(s.timeStep(), 1e-5);
+    EXPECT_EQ(s.simulation().gravity, Vec3(0, 0, -9.81));
+    ASSERT_EQ(s.materials().size(), 1u);
+    EXPECT_EQ(s.materials()[0].youngModulus, 1e8);
+    EXPECT_EQ(s.materials()[0].poissonRatio, 0.3);
+    EXPECT_EQ(s.materials()[0].slidingFriction, 0.4);
+    ASSERT_EQ(s.groups().size(), 1u);
+    EXPECT_EQ(s.groups()[0].diameter, 0.01);
+    ASSERT_EQ(s.walls().size(), 1u);
+    EXPECT_EQ(s.walls()[0].normal, Vec3(0, 0, 1));
+    EXPECT_FALSE(s.exitParams().enabled);
+    // the lower ends of the ranges that include them: no friction, no damping
+    c.materials[0].slidingFriction = 0;
+    c.materials[0].rollingFriction = 0;
+    c.materials[0].dampingNormal = 0;
+    c.materials[0].dampingTangential = 0;
+    c.materials[0].rollingDamping = 0;
+    EXPECT_NO_THROW(c.build());
 }
 
 TEST(ParameterValidation, NegativeStiffnessNamesYoungModulus)

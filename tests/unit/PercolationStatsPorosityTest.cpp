@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 namespace
 {
@@ -77,6 +78,28 @@ TEST(PercolationStatsPorosity, lensAreaOfTwoCirclesMatchesGeometry)
     // A circle centred on the rim of a much larger disk covers nearly half
     // of itself: half, less a fraction of order a/R.
     EXPECT_NEAR(dem::circleInDiskArea(1e-3, 1e3, 1e3) / (pi * 1e-6), 0.5, 1e-5);
+}
+
+TEST(PercolationStatsPorosity, thinLensOfTwoCirclesMatchesTheSegmentFormula)
+{
+    // Two circles that barely overlap (half-angles 0.045 and 0.032 rad): the
+    // lens is two circular segments r^2 (t - sin t cos t), t = acos(d / r),
+    // d the distance of each centre to the common chord. Evaluated here in
+    // long double (the cancellation in t - sin t cos t costs a factor 1e3 of
+    // its 1e-19 precision); the code's own form must agree to 1e-10.
+    for (const auto& [a, R, rho] : {std::tuple{1.0, 1.0, 1.998}, std::tuple{0.5, 1.0, 1.4995}})
+    {
+        const long double la = a, lR = R, lrho = rho;
+        const long double da = (lrho * lrho - lR * lR + la * la) / (2 * lrho);
+        const long double dR = lrho - da;
+        const auto segment = [](long double r, long double d)
+        {
+            const long double t = std::acos(d / r);
+            return r * r * (t - std::sin(t) * std::cos(t));
+        };
+        const double expected = double(segment(la, da) + segment(lR, dR));
+        EXPECT_NEAR(dem::circleInDiskArea(a, rho, R) / expected, 1.0, 1e-10) << "a " << a << ", rho " << rho;
+    }
 }
 
 TEST(PercolationStatsPorosity, sphereCutByPlanesIsTheSphericalCap)

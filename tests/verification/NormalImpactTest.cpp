@@ -23,6 +23,9 @@ struct ImpactCase
     double radius1;
     double radius2; ///< 0: the sphere hits a plane wall
     double speed;   ///< approach speed, m/s
+    /// > 0: the second sphere is of another material (same E and density,
+    /// this Poisson ratio), in a group of its own
+    double poissonRatio2 = 0;
 };
 
 std::ostream& operator<<(std::ostream& os, const ImpactCase& c)
@@ -53,8 +56,9 @@ Effective effective(const ImpactCase& c)
             demTest::effectiveModulus(c.youngModulus, c.poissonRatio, 1000 * c.youngModulus, c.poissonRatio)};
     }
     const double m2 = demTest::sphereMass(2 * c.radius2, c.density);
+    const double nu2 = c.poissonRatio2 > 0 ? c.poissonRatio2 : c.poissonRatio;
     return {m1 * m2 / (m1 + m2), c.radius1 * c.radius2 / (c.radius1 + c.radius2),
-        demTest::effectiveModulus(c.youngModulus, c.poissonRatio, c.youngModulus, c.poissonRatio)};
+        demTest::effectiveModulus(c.youngModulus, c.poissonRatio, c.youngModulus, nu2)};
 }
 
 /// Run one head-on impact along x with the given normal damping and time
@@ -73,7 +77,13 @@ ImpactResult runImpact(const ImpactCase& c, double cn, double dt)
     auto sim = demTest::simulation(Vec3::Zero(), dt);
     sim.domainMin = Vec3::Constant(-10);
     sim.domainMax = Vec3::Constant(10);
-    dem::System s(sim, {mat, wallMat}, {demTest::group("spheres", "sphere", 2 * c.radius1)}, walls);
+    auto mat2 = demTest::material(
+        "sphere2", c.youngModulus, c.poissonRatio2 > 0 ? c.poissonRatio2 : c.poissonRatio, c.density, 0.3, 0, cn);
+    dem::System s(sim, {mat, wallMat, mat2},
+        {demTest::group("spheres", "sphere", 2 * c.radius1),
+            demTest::group("spheres2", "sphere2", 2 * (c.radius2 > 0 ? c.radius2 : c.radius1))},
+        walls);
+    const int group2 = c.poissonRatio2 > 0 ? 1 : 0;
 
     const double gap = c.speed * 10.5 * dt; // contact starts within the 11th step
     const double m1 = demTest::sphereMass(2 * c.radius1, c.density);
@@ -86,7 +96,8 @@ ImpactResult runImpact(const ImpactCase& c, double cn, double dt)
     {
         // centre-of-mass frame: relative approach speed c.speed
         s.addParticle(0, 2 * c.radius1, Vec3::Zero(), Vec3(c.speed * m2 / (m1 + m2), 0, 0));
-        s.addParticle(0, 2 * c.radius2, Vec3(c.radius1 + c.radius2 + gap, 0, 0), Vec3(-c.speed * m1 / (m1 + m2), 0, 0));
+        s.addParticle(
+            group2, 2 * c.radius2, Vec3(c.radius1 + c.radius2 + gap, 0, 0), Vec3(-c.speed * m1 / (m1 + m2), 0, 0));
     }
     auto overlap = [&]()
     {
@@ -168,6 +179,8 @@ INSTANTIATE_TEST_SUITE_P(ChungOoi, HertzImpact,
         ImpactCase{"limestoneSpheres", 2.0e10, 0.25, 2500, 0.010, 0.010, 20.0},
         // unequal spheres (R1 = 2 R2) check R* and m*
         ImpactCase{"glassUnequalSpheres", 4.8e10, 0.20, 2800, 0.010, 0.005, 5.0},
+        // two materials (Poisson ratios 0.2 and 0.45) check E* = 1 / ((1-nu1^2)/E1 + (1-nu2^2)/E2)
+        ImpactCase{"twoMaterialSpheres", 4.8e10, 0.20, 2800, 0.010, 0.008, 5.0, 0.45},
         // Chung & Ooi test 2: sphere on a rigid plane, R = 0.1 m, 0.2 m/s
         ImpactCase{"aluminiumAlloyOnPlane", 7.0e10, 0.33, 2699, 0.10, 0.0, 0.2},
         ImpactCase{"magnesiumAlloyOnPlane", 4.5e10, 0.35, 1800, 0.10, 0.0, 0.2}),
