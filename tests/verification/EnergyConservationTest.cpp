@@ -6,11 +6,14 @@
 //
 // Bound: velocity Verlet conserves a shadow energy; the error in the true
 // energy is bounded, of order (dt/t_c)^2 of the energy in contact, and does not
-// drift. With dt = t_c/50 (t_c of the fastest pair impact, 4 m/s) we allow
-// (dt/t_c)^2 = 4e-4 of the total energy (relative to the floor) at any time,
-// as if all of it were in contact, and a drift (difference of the means of the
-// first and last tenth of the run) of 1e-4. Measured: 9e-6 and 2e-6 over
-// about 7000 collisions in 0.5 s.
+// drift. With dt = t_c/50 (t_c of the fastest pair impact, 4 m/s) that bound
+// is (dt/t_c)^2 = 4e-4 of the total energy (relative to the floor) if all of
+// it were in contact at once. Measured: largest deviation 9.3e-6 (2.3 % of
+// that bound: little of the energy is in contact at any time), drift
+// (difference of the means of the first and last tenth of the run) 1.9e-6,
+// over about 7300 collisions in 0.5 s. Tolerances five times the measured
+// values, 5e-5 and 1e-5: another build (vector kernel clone, compiler) takes
+// another trajectory of this chaotic gas, with errors of the same size.
 #include "TestSupport.hpp"
 
 #include "demLib/System.hpp"
@@ -118,8 +121,8 @@ TEST(EnergyConservation, ElasticFrictionlessGasInBoxConservesTotalEnergy)
         first += e[std::size_t(k)] / (samples / 10);
         last += e[std::size_t(samples - 1 - k)] / (samples / 10);
     }
-    EXPECT_LT(worst, 4e-4) << "largest deviation of the total energy";
-    EXPECT_LT(std::abs(last - first) / e0, 1e-4) << "drift";
+    EXPECT_LT(worst, 5e-5) << "largest deviation of the total energy";
+    EXPECT_LT(std::abs(last - first) / e0, 1e-5) << "drift";
     // the run is a real test: many collisions (a collision lasts about 50 steps)
     const double collisions = contactSteps / 50;
     EXPECT_GT(collisions, 1000) << "collisions";
