@@ -151,55 +151,102 @@ TEST(EpsdRolling, RollsAboveThresholdWithLimitTorque)
     EXPECT_NEAR(std::abs(rollingTorque(*s)) / (muR * mass * g * std::cos(theta)), 1.0, 1e-3);
 }
 
-TEST(ConstantTorqueRolling, CreepsOnSlopeBelowThreshold)
+// Constant torque on the slope of the EPSD hold test (tan(theta) = mu_r/(2R),
+// half the threshold). The torque is mu_r |Fcn| at every step, its sign set
+// by omega: near rest it flips every few steps (chatter). Theory of that map:
+// omega rises by A = m g R sin(theta) dt / I per step and the flip adds -/+
+// B = mu_r |Fcn| dt / I (B = 2A here; I = 2/5 m R^2, the flips being far
+// faster than the tangential spring, 3.3 ms). The mean torque must balance
+// the slope, <M> = -m g R sin(theta), while omega cycles through c, c-A,
+// c-2A, c-3A (c in (2A, 3A]): <omega> in (0.5 A, 1.5 A], a steady downslope
+// creep R <omega> proportional to dt, which does not hold the ball.
+// Measured: creep 2.1e-5 m/s at dt = 2e-5 s, 1.4e-5 m/s at 1e-5 s (ratio
+// 0.67); |M| = mu_r |Fcn| to 1e-9; <M> balances the slope to 0.5 %.
+// Two tests: what the model should do (hold the ball: the mean torque
+// balances the slope, and any creep vanishes with the step), and what the
+// constant-torque model does (the creep of its chatter, a time-step
+// artefact: that test fails, and should then be changed, if the chatter is
+// removed).
+
+namespace
 {
-    // Same slope as the EPSD hold test (tan(theta) = mu_r/(2R)). The constant
-    // torque is mu_r |Fcn| at every step, its sign set by omega: near rest it
-    // flips every few steps (chatter). Theory of that map: omega rises by
-    // A = m g R sin(theta) dt / I per step and the flip adds -/+ B = mu_r |Fcn|
-    // dt / I (B = 2A here; I = 2/5 m R^2, the flips being far faster than the
-    // tangential spring, 3.3 ms). The mean torque must balance the slope,
-    // <M> = -m g R sin(theta), while omega cycles through c, c-A, c-2A, c-3A
-    // (c in (2A, 3A]): <omega> in (0.5 A, 1.5 A], a steady downslope creep
-    // R <omega> proportional to dt, which does not hold the ball.
-    // Asserted: |M| = mu_r |Fcn| at every step (1e-9); <M> over the last
-    // 0.5 s = m g R sin(theta) within 0.5%; creep speed between 0.4 and 1.6
-    // R A (the cycle bounds, 20% margin for the tangential spring) at dt and
-    // dt/2. Measured: 2.1e-5 m/s at dt = 2e-5 s, 1.4e-5 m/s at 1e-5 s.
+
+struct SlopeRun
+{
+    double worstMagnitude = 0; ///< max | |M| / (mu_r |Fcn|) - 1 | after the first step
+    double meanTorque = 0;     ///< <M> over the last 0.5 s / (m g R sin(theta)), sign: against the slope
+    double creep = 0;          ///< mean downslope speed over the last 0.5 s, m/s
+    double a = 0;              ///< A of the header, rad/s
+};
+
+SlopeRun constantTorqueOnSlope(double step)
+{
     const double theta = std::atan(0.5 * muR / radius);
     const double fcn = mass * g * std::cos(theta);
     const double holding = mass * g * radius * std::sin(theta);
     const double inertia = 0.4 * mass * radius * radius;
+    auto s = ballOnSlope(theta, 0.0, dem::RollingModel::constantTorque, step);
+    const auto& p = s->particles();
+    const long n = long(1.0 / step);
+    double torqueSum = 0;
+    double xHalf = 0;
+    SlopeRun r;
+    for (long k = 0; k < n; ++k)
+    {
+        s->step();
+        const double m = rollingTorque(*s);
+        if (k > 0) // the first step starts from omega = 0 exactly: no torque
+        {
+            r.worstMagnitude = std::max(r.worstMagnitude, std::abs(std::abs(m) / (muR * fcn) - 1));
+        }
+        if (k >= n / 2)
+        {
+            torqueSum += m;
+        }
+        if (k == n / 2)
+        {
+            xHalf = p.x[0].x();
+        }
+    }
+    r.meanTorque = -torqueSum / double(n - n / 2) / holding;
+    r.creep = (p.x[0].x() - xHalf) / (s->time() - 0.5);
+    r.a = holding * step / inertia;
+    return r;
+}
+
+} // namespace
+
+TEST(ConstantTorqueRolling, HoldsTheSlopeBelowThresholdOnAverageAndItsCreepVanishesWithTheStep)
+{
+    // What the model should do below its threshold: a torque of magnitude
+    // mu_r |Fcn| (1e-9) whose mean balances the slope (0.5 %), and no creep
+    // in the limit dt -> 0: at half the step at most 0.8 of the creep at the
+    // step (first order in dt: 0.5; measured 0.67; a ball that is held has
+    // none at either), and never beyond the chatter cycle's bound 1.5 R A
+    // (with 20 % for the tangential spring).
+    const SlopeRun coarse = constantTorqueOnSlope(dt);
+    const SlopeRun fine = constantTorqueOnSlope(0.5 * dt);
+    for (const SlopeRun& r : {coarse, fine})
+    {
+        EXPECT_LT(r.worstMagnitude, 1e-9);
+        EXPECT_NEAR(r.meanTorque, 1.0, 0.005);
+        EXPECT_LT(std::abs(r.creep) / (radius * r.a), 1.6) << "creep " << r.creep << " m/s";
+    }
+    EXPECT_LE(std::abs(fine.creep), 0.8 * std::abs(coarse.creep) + 1e-12)
+        << "creep " << coarse.creep << " m/s at dt, " << fine.creep << " m/s at dt/2";
+}
+
+TEST(ConstantTorqueRolling, ChatterMakesTheBallCreepDownASlopeBelowThreshold)
+{
+    // What the constant-torque model does (header): the chatter's creep, at
+    // least 0.5 R A (the cycle's lower bound, with 20 % for the tangential
+    // spring: 0.4 R A) at dt and dt/2. A time-step artefact of the model,
+    // documented in docs/demLib.md; this test fails if it is removed.
     for (double step : {dt, 0.5 * dt})
     {
-        auto s = ballOnSlope(theta, 0.0, dem::RollingModel::constantTorque, step);
-        const auto& p = s->particles();
-        const long n = long(1.0 / step);
-        double torqueSum = 0, worstMagnitude = 0;
-        double xHalf = 0;
-        for (long k = 0; k < n; ++k)
-        {
-            s->step();
-            const double m = rollingTorque(*s);
-            if (k > 0) // the first step starts from omega = 0 exactly: no torque
-            {
-                worstMagnitude = std::max(worstMagnitude, std::abs(std::abs(m) / (muR * fcn) - 1));
-            }
-            if (k >= n / 2)
-            {
-                torqueSum += m;
-            }
-            if (k == n / 2)
-            {
-                xHalf = p.x[0].x();
-            }
-        }
-        const double creep = (p.x[0].x() - xHalf) / (s->time() - 0.5);
-        const double a = holding * step / inertia;
-        EXPECT_LT(worstMagnitude, 1e-9) << "dt = " << step;
-        EXPECT_NEAR(-torqueSum / (n - n / 2) / holding, 1.0, 0.005) << "dt = " << step;
-        EXPECT_GT(creep / (radius * a), 0.4) << "dt = " << step << ": creep " << creep << " m/s";
-        EXPECT_LT(creep / (radius * a), 1.6) << "dt = " << step << ": creep " << creep << " m/s";
+        const SlopeRun r = constantTorqueOnSlope(step);
+        EXPECT_GT(r.creep / (radius * r.a), 0.4) << "dt = " << step << ": creep " << r.creep << " m/s";
+        EXPECT_LT(r.creep / (radius * r.a), 1.6) << "dt = " << step << ": creep " << r.creep << " m/s";
     }
 }
 
