@@ -13,7 +13,7 @@
 # ends at the same time as the uninterrupted run with the final checkpoint,
 # the final .vtp, samples.dat, tracer.dat, exits.dat, bed.dat and
 # trajectories.dat byte-equal to the uninterrupted run's (trajectories.dat
-# without the frame at T, written at the stop as at any end). The same with
+# without the frame at T, written at the stop as at any end, in both). The same with
 # SIGUSR1 for the stop alone; stopOnSignals () leaves SIGTERM its default
 # action (the run is killed); an unknown signal name is refused naming the
 # valid ones.
@@ -90,8 +90,10 @@ for f in "$ended/dem/state.bin" "VTK/$final" postProcessing/percolation/0/sample
          postProcessing/percolation/0/bed.dat; do
     cmp "$full/$f" "$sig/$f" || fail "$f differs between the uninterrupted and the signalled, restarted run"
 done
+# the frame at T left out of both: written at the stop, and in the
+# uninterrupted run too when T is a multiple of the trajectory interval
 cmp <(awk -v t="$T" '$1 != t' "$sig/postProcessing/percolation/0/trajectories.dat") \
-    "$full/postProcessing/percolation/0/trajectories.dat" ||
+    <(awk -v t="$T" '$1 != t' "$full/postProcessing/percolation/0/trajectories.dat") ||
     fail "trajectories.dat (without the frame at $T) differs between the uninterrupted and the restarted run"
 echo "restart from $T: ended at $ended s, final state byte-equal to the uninterrupted run's"
 
