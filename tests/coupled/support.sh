@@ -147,3 +147,29 @@ stoppedRunCopy()
         fail "no checkpoint $restartTime/dem/state.bin in the first run"
     mv "$restarted/log.percolationFoam" "$restarted/log.percolationFoam.first"
 }
+
+# fieldValues FILE: the internalField values of an OpenFOAM field file, one
+# number per line (vector components one after the other)
+fieldValues()
+{
+    awk '/^internalField/ { getline; getline; inside = 1; next }
+         inside && /^\)/ { exit }
+         inside { gsub(/[()]/, ""); for (i = 1; i <= NF; i++) print $i }' "$1"
+}
+
+# fieldsAgree A B LABEL: the fields A and B have the same number of values,
+# each within 1e-9 of the largest magnitude (a gas restart agrees to
+# round-off, not bit for bit); prints LABEL with the largest difference
+fieldsAgree()
+{
+    paste <(fieldValues "$1") <(fieldValues "$2") |
+    awk -v f="$3" '
+        { n++; a = $1 < 0 ? -$1 : $1; if (a > big) big = a
+          d = $1 - $2; if (d < 0) d = -d; if (d > worst) worst = d
+          if (NF != 2) bad = 1 }
+        END {
+            if (n == 0 || bad) { printf "%s: values missing or of different counts\n", f; exit 1 }
+            printf "%s: %d values, largest difference %.3e of the largest magnitude %.6g (limit 1e-9)\n", f, n, worst / big, big
+            exit (worst <= 1e-9 * big) ? 0 : 1
+        }'
+}

@@ -172,23 +172,8 @@ log="$gas/log.percolationFoam"
 grep -q "starting from time 0.12 instead of 0.16" "$log" || fail "gas: $log does not say that it restarts from 0.12"
 grep -q "Create mesh for time = 0.12\$" "$log" || fail "gas: OpenFOAM did not start at 0.12 (see $log)"
 grep -q "Restarting the DEM from .*/0.12/dem/state.bin" "$log" || fail "gas: the DEM did not restart from 0.12"
-fieldValues()
-{
-    awk '/^internalField/ { getline; getline; inside = 1; next }
-         inside && /^\)/ { exit }
-         inside { gsub(/[()]/, ""); for (i = 1; i <= NF; i++) print $i }' "$1"
-}
 for f in U p; do
-    paste <(fieldValues "$gasFull/0.16/$f") <(fieldValues "$gas/0.16/$f") |
-    awk -v f="$f" '
-        { n++; a = $1 < 0 ? -$1 : $1; if (a > big) big = a
-          d = $1 - $2; if (d < 0) d = -d; if (d > worst) worst = d
-          if (NF != 2) bad = 1 }
-        END {
-            if (n == 0 || bad) { printf "%s: values missing or of different counts\n", f; exit 1 }
-            printf "gas: %s: %d values, largest difference %.3e of the largest magnitude (limit 1e-9)\n", f, n, worst / big
-            exit (worst <= 1e-9 * big) ? 0 : 1
-        }' || fail "gas: 0.16/$f differs from the uninterrupted run's"
+    fieldsAgree "$gasFull/0.16/$f" "$gas/0.16/$f" "gas: $f" || fail "gas: 0.16/$f differs from the uninterrupted run's"
 done
 cmp -s "$gasFull/0.16/voidfraction" "$gas/0.16/voidfraction" ||
     fail "gas: 0.16/voidfraction differs from the uninterrupted run's"

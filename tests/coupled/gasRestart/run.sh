@@ -45,24 +45,10 @@ grep -q "Restarting the DEM from .*$restartTime/dem/state.bin" log.percolationFo
     fail "the second run did not restart from $restartTime/dem/state.bin (see $restarted/log.percolationFoam)"
 
 # fieldValues file: the numbers of the internalField list, one a line
-fieldValues()
-{
-    awk '/^internalField/ { getline; getline; inside = 1; next }
-         inside && /^\)/ { exit }
-         inside { gsub(/[()]/, ""); for (i = 1; i <= NF; i++) print $i }' "$1"
-}
 for f in U p phi; do
     [ -f "$full/$endTime/$f" ] || fail "the uninterrupted run wrote no $endTime/$f"
-    paste <(fieldValues "$full/$endTime/$f") <(fieldValues "$restarted/$endTime/$f") |
-    awk -v f="$f" '
-        { n++; a = $1 < 0 ? -$1 : $1; if (a > big) big = a
-          d = $1 - $2; if (d < 0) d = -d; if (d > worst) worst = d
-          if (NF != 2) bad = 1 }
-        END {
-            if (n == 0 || bad) { printf "%s: values missing or of different counts\n", f; exit 1 }
-            printf "%s: %d values, largest difference %.3e of the largest magnitude %.6g (limit 1e-9)\n", f, n, worst / big, big
-            exit (worst <= 1e-9 * big) ? 0 : 1
-        }' || fail "$endTime/$f of the restarted run differs from the uninterrupted run's"
+    fieldsAgree "$full/$endTime/$f" "$restarted/$endTime/$f" "$f" ||
+        fail "$endTime/$f of the restarted run differs from the uninterrupted run's"
 done
 cmp -s "$full/$endTime/voidfraction" "$restarted/$endTime/voidfraction" ||
     fail "$endTime/voidfraction differs between the uninterrupted and the restarted run"
