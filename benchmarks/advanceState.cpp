@@ -2,7 +2,9 @@
 //
 // Load a state of the benchmark scene (the cached build/benchmarks/*.ckpt
 // of percolationBenchmarks), advance it by STEPS steps of DT seconds in one
-// call with THREADS threads and the rolling model ROLLING (constantTorque,
+// call with THREADS threads (0: simulation.threads 0, one thread and the
+// OpenMP maximum timed against each other, reported on stderr) and the
+// rolling model ROLLING (constantTorque,
 // the scene's, or epsd, none), and write the state. Two builds of demLib
 // that write the same bytes follow the same trajectory bit for bit (a
 // change meant to be exact is checked this way); run under
@@ -27,9 +29,9 @@ int main(int argc, char** argv)
     const long steps = std::atol(argv[3]);
     const double dt = std::atof(argv[4]);
     const int threads = std::atoi(argv[5]);
-    if (steps < 0 || !(dt > 0) || threads < 1)
+    if (steps < 0 || !(dt > 0) || threads < 0)
     {
-        std::fprintf(stderr, "%s: STEPS >= 0, DT > 0 and THREADS >= 1 expected\n", argv[0]);
+        std::fprintf(stderr, "%s: STEPS >= 0, DT > 0 and THREADS >= 0 expected\n", argv[0]);
         return 2;
     }
     try
@@ -42,6 +44,11 @@ int main(int argc, char** argv)
         s->invalidateNeighbours();
         s->step(steps);
         s->writeCheckpoint(argv[2]);
+        if (const dem::ThreadTuner* t = s->threadTuner())
+        {
+            std::fprintf(stderr, "threads 0: %d measurements, %ld steps on 1 thread, %ld on %d; last: %.3f x one thread\n",
+                t->measurements(), t->stepsOn(0), t->stepsOn(1), t->several(), t->lastSpeedUp());
+        }
     }
     catch (const std::exception& e)
     {

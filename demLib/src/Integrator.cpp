@@ -8,6 +8,7 @@
 #include "demLib/Error.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <omp.h>
 
@@ -53,6 +54,28 @@ void System::stepTests(DriftFlags& flags) const
 }
 
 void System::step(long n)
+{
+    ensureInitialised();
+    if (!tuner_)
+    {
+        advance(n);
+        return;
+    }
+    // simulation.threads 0: the steps in pieces, each on the thread count
+    // the tuner asks for and timed (the result does not depend on the
+    // count, nor on where a call is cut)
+    while (n > 0)
+    {
+        const long k = tuner_->stepsToRun(n);
+        setThreadCount(tuner_->threads());
+        const auto start = std::chrono::steady_clock::now();
+        advance(k);
+        tuner_->record(k, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        n -= k;
+    }
+}
+
+void System::advance(long n)
 {
     ensureInitialised();
     frozenForcesGathered_ = false;

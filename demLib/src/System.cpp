@@ -36,24 +36,53 @@ System::System(SimulationParams sim, std::vector<MaterialParams> materials, std:
     threadsChosen_ = false; // again at the first step, for its particles
 }
 
-int defaultThreads(std::size_t mobileParticles)
-{
-    return mobileParticles < parallelFromMobile ? 1 : omp_get_max_threads();
-}
-
 void System::chooseThreads()
 {
-    nThreads_ = sim_.threads > 0 ? sim_.threads : defaultThreads(count(-1));
     threadsChosen_ = true;
+    if (sim_.threads > 0)
+    {
+        setThreadCount(sim_.threads);
+        return;
+    }
+    // 0: measured when there is a choice, else one thread (a sub-domain of
+    // a divided run is given its count)
+    const int most = omp_get_max_threads();
+    if (most > 1 && !hook_ && count(-1) >= measuredThreadsFrom)
+    {
+        if (!tuner_)
+        {
+            tuner_ = std::make_unique<ThreadTuner>(most);
+        }
+        setThreadCount(tuner_->threads());
+        return;
+    }
+    tuner_.reset();
+    setThreadCount(1);
+}
+
+void System::setThreadCount(int threads)
+{
+    if (threads == nThreads_)
+    {
+        return;
+    }
+    nThreads_ = threads;
+    makeThreadShares(); // the next step's shares (none before the first build)
+}
+
+void System::setThreads(int threads)
+{
+    if (threads < 0)
+    {
+        throw ParameterError("simulation.threads", "must be >= 0 (0: measured, one thread against the OpenMP maximum)");
+    }
+    sim_.threads = threads;
+    chooseThreads();
 }
 
 int System::threads() const
 {
-    if (sim_.threads > 0)
-    {
-        return sim_.threads;
-    }
-    return threadsChosen_ ? nThreads_ : defaultThreads(count(-1));
+    return sim_.threads > 0 ? sim_.threads : nThreads_;
 }
 
 System::~System() = default;

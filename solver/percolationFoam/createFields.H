@@ -67,9 +67,10 @@ if (demSimulation.threads > 0)
 }
 else
 {
-    Info<< "1 below " << label(dem::parallelFromMobile)
-        << " mobile particles, else " << omp_get_max_threads()
-        << " (simulation.threads 0: dem::defaultThreads)";
+    Info<< "1 or " << omp_get_max_threads()
+        << ", the faster, timed during the run from "
+        << label(dem::measuredThreadsFrom)
+        << " mobile particles (simulation.threads 0)";
 }
 Info<< nl;
 // The DEM divided among the ranks (simulation.parallel domains) or the

@@ -69,7 +69,22 @@
     Info<< "DEM: " << label(steps) << " steps in the time loop in "
         << formatDuration(demWallTotal).c_str() << " ("
         << (demWallTotal > 0 ? scalar(steps)/demWallTotal : 0)
-        << " steps/s)" << nl << endl;
+        << " steps/s)" << nl;
+    // simulation.threads 0: how the thread count was chosen
+    if (const dem::ThreadTuner* tuner = demSystem.threadTuner())
+    {
+        const long one = tuner->stepsOn(0);
+        const long several = tuner->stepsOn(1);
+        Info<< "DEM threads (timed, simulation.threads 0): "
+            << label(tuner->measurements()) << " measurements; "
+            << label(one) << " steps on 1 thread, " << label(several)
+            << " on " << tuner->several() << " ("
+            << (one + several > 0 ? 100.0*several/(one + several) : 0)
+            << " %); at the last measurement " << tuner->several()
+            << " threads ran at " << tuner->lastSpeedUp()
+            << " x one thread" << nl;
+    }
+    Info<< endl;
 
     // Where the time loop's wall time went: the DEM steps, each part of the
     // gas steps, the writes, the rest (statistics, exits, the log)
@@ -156,6 +171,15 @@
             << "demStepsPerSecond "
             << (demWallTotal > 0 ? scalar(steps)/demWallTotal : 0) << nl
             << "loopWallSeconds " << demLoopWall << nl;
+        if (const dem::ThreadTuner* tuner = demSystem.threadTuner())
+        {
+            summary
+                << "threadsMeasurements " << label(tuner->measurements()) << nl
+                << "threadsStepsOnOne " << label(tuner->stepsOn(0)) << nl
+                << "threadsStepsOnSeveral " << label(tuner->stepsOn(1)) << nl
+                << "threadsSeveral " << tuner->several() << nl
+                << "threadsLastSpeedUp " << tuner->lastSpeedUp() << nl;
+        }
         for (const auto& part : demParts)
         {
             summary

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <omp.h>
 
@@ -62,17 +63,81 @@ TEST_P(ThreadIndependence, OneAndTwoThreadsGiveTheSameState)
 INSTANTIATE_TEST_SUITE_P(RollingModels, ThreadIndependence, ::testing::Values("constantTorque", "epsd"),
     [](const auto& info) { return info.param; });
 
-// simulation.threads 0: one thread below dem::parallelFromMobile mobile
-// particles, the OpenMP default from there on; a given count is kept.
-TEST(DefaultThreads, OneThreadBelowTheMobileCountElseTheOpenMpDefault)
+// A run whose thread count changes between calls of step (what
+// simulation.threads 0 does when it times one thread against two) follows
+// the run on one thread bit for bit: the count changes the order of no sum,
+// and a call cut in two pieces does the same operations.
+TEST_P(ThreadIndependence, ThreadCountChangedBetweenStepsLeavesTheTrajectoryBitForBit)
 {
-    EXPECT_EQ(dem::defaultThreads(0), 1);
-    EXPECT_EQ(dem::defaultThreads(dem::parallelFromMobile - 1), 1);
-    EXPECT_EQ(dem::defaultThreads(dem::parallelFromMobile), omp_get_max_threads());
-    auto chosen = pack(0, dem::RollingModel::constantTorque);
-    chosen->step(1);
-    ASSERT_LT(chosen->count(-1), dem::parallelFromMobile);
-    EXPECT_EQ(chosen->threads(), 1);
+    const auto model = dem::rollingModelFromName(GetParam(), "rollingModel");
+    auto one = pack(1, model);
+    auto changing = pack(1, model);
+    const long steps = 4000;
+    one->step(steps);
+    long done = 0;
+    for (int k = 0; done < steps; ++k)
+    {
+        changing->setThreads(k % 2 == 0 ? 2 : 1);
+        EXPECT_EQ(changing->threads(), k % 2 == 0 ? 2 : 1);
+        const long piece = std::min(steps - done, 17L + 29 * (k % 3));
+        changing->step(piece);
+        done += piece;
+    }
+    ASSERT_GT(one->stats().activeContacts, 100u) << "a real test needs many contacts";
+    ASSERT_GT(one->exits().size(), 0u);
+    ASSERT_EQ(one->exits().size(), changing->exits().size());
+    const auto& p1 = one->particles();
+    const auto& p2 = changing->particles();
+    ASSERT_EQ(p1.size(), p2.size());
+    for (std::size_t i = 0; i < p1.size(); ++i)
+    {
+        ASSERT_EQ(p1.id[i], p2.id[i]);
+        for (int c = 0; c < 3; ++c)
+        {
+            ASSERT_EQ(p1.x[i][c], p2.x[i][c]) << "particle " << p1.id[i];
+            ASSERT_EQ(p1.v[i][c], p2.v[i][c]) << "particle " << p1.id[i];
+            ASSERT_EQ(p1.omega[i][c], p2.omega[i][c]) << "particle " << p1.id[i];
+        }
+    }
+}
+
+// simulation.threads 0: from dem::measuredThreadsFrom mobile particles on a
+// machine of several cores, one thread and the OpenMP maximum are timed
+// against each other (dem::ThreadTuner) and the steps split between them;
+// the trajectory is that of one thread, bit for bit. Fewer mobile
+// particles, or a given count: no measurement.
+TEST(MeasuredThreads, TimedChoiceFollowsOneThreadBitForBit)
+{
+    if (omp_get_max_threads() < 2)
+    {
+        GTEST_SKIP() << "one core: nothing to choose";
+    }
+    auto one = pack(1, dem::RollingModel::constantTorque);
+    auto measured = pack(0, dem::RollingModel::constantTorque);
+    ASSERT_GE(measured->count(-1), dem::measuredThreadsFrom);
+    const long steps = 4000;
+    one->step(steps);
+    for (int k = 0; k < 40; ++k)
+    {
+        measured->step(steps / 40);
+    }
+    ASSERT_NE(measured->threadTuner(), nullptr);
+    EXPECT_EQ(measured->threadTuner()->stepsOn(0) + measured->threadTuner()->stepsOn(1), steps);
+    EXPECT_GT(measured->threadTuner()->stepsOn(1), 0) << "the second thread was never timed";
+    EXPECT_EQ(one->threadTuner(), nullptr);
+    const auto& p1 = one->particles();
+    const auto& p2 = measured->particles();
+    ASSERT_EQ(p1.size(), p2.size());
+    for (std::size_t i = 0; i < p1.size(); ++i)
+    {
+        for (int c = 0; c < 3; ++c)
+        {
+            ASSERT_EQ(p1.x[i][c], p2.x[i][c]) << "particle " << p1.id[i];
+            ASSERT_EQ(p1.v[i][c], p2.v[i][c]) << "particle " << p1.id[i];
+        }
+    }
     auto given = pack(2, dem::RollingModel::constantTorque);
     EXPECT_EQ(given->threads(), 2);
+    given->step(10);
+    EXPECT_EQ(given->threadTuner(), nullptr);
 }

@@ -4,6 +4,7 @@
 
 #include "demLib/ContactLaw.hpp"
 #include "demLib/Params.hpp"
+#include "demLib/ThreadTuner.hpp"
 
 #include <cstdint>
 #include <atomic>
@@ -109,17 +110,14 @@ struct SystemStats
     std::size_t wallContacts = 0;
 };
 
-/// Below this many mobile particles a system with SimulationParams::threads
-/// 0 runs on one thread: a second thread costs more in synchronisation than
-/// it saves (docs/performance.md, Threads).
-inline constexpr std::size_t parallelFromMobile = 2000;
-
-/// The threads of the time step of a system with SimulationParams::threads
-/// 0, for its count of mobile particles: one below parallelFromMobile, else
-/// the OpenMP default (OMP_NUM_THREADS, or every core). One and several
+/// From this many mobile particles a system with SimulationParams::threads
+/// 0 on a machine of several cores times its steps on one thread and on the
+/// OpenMP maximum (OMP_NUM_THREADS, or every core), alternated, and keeps
+/// the faster (ThreadTuner); below it, one thread (a step of a few
+/// microseconds, which a second thread cannot shorten). One and several
 /// threads give the same result bit for bit, so the choice changes only the
 /// speed.
-int defaultThreads(std::size_t mobileParticles);
+inline constexpr std::size_t measuredThreadsFrom = 256;
 
 class System
 {
@@ -216,10 +214,16 @@ public:
     Vec3 wallPoint(std::size_t w) const;
     const SystemStats& stats() const { return stats_; }
     /// The OpenMP threads of the time step: SimulationParams::threads, or
-    /// with 0 defaultThreads() of the mobile particles (chosen again when
-    /// the particle set changes; before the first step, for the particles
-    /// present).
+    /// with 0 those of the last step (1 before the first; see
+    /// measuredThreadsFrom).
     int threads() const;
+    /// Change SimulationParams::threads between steps (0: measured); the
+    /// trajectory does not change.
+    void setThreads(int threads);
+    /// The measurement behind threads 0, nullptr when there is none (a
+    /// given count, one core, fewer than measuredThreadsFrom mobile
+    /// particles, a sub-domain).
+    const ThreadTuner* threadTuner() const { return tuner_.get(); }
     /// Bytes held by particle data, neighbour list and histories.
     std::size_t memoryBytes() const;
 
@@ -346,8 +350,14 @@ private:
     static constexpr std::size_t pairChunk = 256;
     std::vector<std::size_t> shareBounds_;
     std::vector<std::size_t> shareWork_; ///< makeThreadShares' prefix of the work
-    /// nThreads_ from SimulationParams::threads or defaultThreads().
+    /// nThreads_ from SimulationParams::threads, or with 0 from tuner_
+    /// (made when there is a choice) or one.
     void chooseThreads();
+    /// nThreads_ and the shares that depend on it, for the next step.
+    void setThreadCount(int threads);
+    /// step(n) on nThreads_.
+    void advance(long n);
+    std::unique_ptr<ThreadTuner> tuner_;
 
     /// f(array) for every per-particle array of the state: those of
     /// Particles, the positions at the last build and the frozen flags,

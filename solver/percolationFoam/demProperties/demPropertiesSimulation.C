@@ -97,9 +97,8 @@ void Foam::demProperties::readSimulation(const dictionary& dict)
         "threads",
         threads,
         threads >= 0 && threads <= maxThreads,
-        "0 to " + std::to_string(maxThreads) + " (0: one thread below "
-      + std::to_string(dem::parallelFromMobile)
-      + " mobile particles, else the OpenMP default)"
+        "0 to " + std::to_string(maxThreads) + " (0: one thread and the OpenMP"
+        " maximum timed against each other during the run, the faster kept)"
     );
     s.threads = threads;
 
