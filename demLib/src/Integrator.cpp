@@ -236,7 +236,7 @@ long System::teamSteps(long count, DriftFlags& flags, bool& moved)
     return team.steps;
 }
 
-bool System::settle(double threshold, double maxTime, long checkInterval)
+bool System::settle(double threshold, double maxTime, long checkInterval, const std::function<void(double)>& afterCheck)
 {
     if (!(threshold > 0))
     {
@@ -261,9 +261,14 @@ bool System::settle(double threshold, double maxTime, long checkInterval)
         {
             mobile += frozen_[i] ? 0 : 1;
         }
-        if (mobile == 0 || kineticEnergy() / double(mobile) < threshold)
+        const double perParticle = mobile == 0 ? 0.0 : kineticEnergy() / double(mobile);
+        if (mobile == 0 || perParticle < threshold)
         {
             return true;
+        }
+        if (afterCheck)
+        {
+            afterCheck(perParticle);
         }
     }
     return false;

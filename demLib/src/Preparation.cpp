@@ -74,14 +74,25 @@ double settlingTimeStep(
     return runTimeStep;
 }
 
-SettleReport settleStage(System& s, const PreparationStage& stage, double settleTimeStep, double runTimeStep)
+SettleReport settleStage(System& s, const PreparationStage& stage, double settleTimeStep, double runTimeStep,
+    const std::function<void(const SettleProgress&)>& progress, double progressSeconds)
 {
     SettleReport r;
     s.setTimeStep(settleTimeStep);
     const double t0 = s.time();
     const long steps0 = s.stepCount();
     const auto wall0 = std::chrono::steady_clock::now();
-    r.settled = s.settle(stage.settle.threshold, stage.settle.maxTime, stage.settle.checkInterval);
+    double lastReport = 0;
+    const auto afterCheck = [&](double kineticEnergy) {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        if (!progress || wall - lastReport < progressSeconds)
+        {
+            return;
+        }
+        lastReport = wall;
+        progress(SettleProgress{s.time() - t0, kineticEnergy, s.stepCount() - steps0, wall});
+    };
+    r.settled = s.settle(stage.settle.threshold, stage.settle.maxTime, stage.settle.checkInterval, afterCheck);
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     r.steps = s.stepCount() - steps0;
     r.time = s.time() - t0;

@@ -119,11 +119,24 @@ if (!demRestart)
                 << demSystem.rayleighTimeMin() << " s of the smallest mobile"
                 << " particle present)" << endl;
 
+            // a progress line every 10 s of wall time (a large packing
+            // settles for minutes)
+            const auto settleProgress = [&](const dem::SettleProgress& p)
+            {
+                Info<< "    settling: " << p.time << " s of at most "
+                    << stage.settle.maxTime << " s, kinetic energy "
+                    << p.kineticEnergy << " J per mobile particle (threshold "
+                    << stage.settle.threshold << "), " << label(p.steps)
+                    << " steps in " << formatDuration(p.wallSeconds).c_str()
+                    << endl;
+            };
             dem::SettleReport settled;
             try
             {
-                settled =
-                    dem::settleStage(demSystem, stage, settleDeltaT, demDeltaT);
+                settled = dem::settleStage
+                (
+                    demSystem, stage, settleDeltaT, demDeltaT, settleProgress
+                );
             }
             catch (const dem::ParameterError& err)
             {

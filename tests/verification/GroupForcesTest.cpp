@@ -13,12 +13,14 @@
 //   is within checkInterval steps after t*.
 #include "TestSupport.hpp"
 
+#include "demLib/Preparation.hpp"
 #include "demLib/System.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 namespace
 {
@@ -103,4 +105,48 @@ TEST(GroupForces, SettleStopsAtTheFirstCheckWithTheKineticEnergyPerParticleBelow
     EXPECT_FALSE(early->settle(threshold, 0.05, interval));
     EXPECT_GE(early->time(), 0.05 - 1e-12);
     EXPECT_LT(early->time(), 0.05 + (interval + 1) * dt);
+}
+
+// The progress of a settling (the solver's log line for a packing that
+// settles for minutes): after every check that does not end it, at most
+// once per progressSeconds (0: every check), the time settled, the steps and
+// the kinetic energy per particle of free flight, v(t) = v0 - g t.
+TEST(GroupForces, SettleProgressReportsEachCheckWithTheFreeFlightEnergy)
+{
+    const double dt = 1e-4;
+    const long interval = 10;
+    const double v0 = 1.0;
+    const double m = demTest::sphereMass(diameter, density);
+    auto s = freeFlight({demTest::group("fines", "glass", diameter)}, dt);
+    for (int k = 0; k < 4; ++k)
+    {
+        s->addParticle(0, diameter, Vec3(0.1 * k, 0, 0), Vec3(0, 0, v0));
+    }
+    dem::PreparationStage stage;
+    stage.insertion.group = "fines";
+    stage.settle.enabled = true;
+    stage.settle.threshold = 0.5 * m * 0.2 * 0.2; // |v| = 0.2 m/s at t = 0.0815 s
+    stage.settle.maxTime = 1.0;
+    stage.settle.checkInterval = interval;
+    std::vector<dem::SettleProgress> seen;
+    const auto report = dem::settleStage(*s, stage, dt, dt,
+        [&](const dem::SettleProgress& p) { seen.push_back(p); }, 0.0);
+    ASSERT_TRUE(report.settled);
+    // the checks at 10, 20, ... steps until the one that ends it
+    ASSERT_EQ(long(seen.size()), report.steps / interval - 1);
+    for (std::size_t k = 0; k < seen.size(); ++k)
+    {
+        const long steps = long(k + 1) * interval;
+        EXPECT_EQ(seen[k].steps, steps);
+        EXPECT_NEAR(seen[k].time, double(steps) * dt, 1e-12);
+        const double v = v0 - 9.81 * double(steps) * dt;
+        EXPECT_NEAR(seen[k].kineticEnergy, 0.5 * m * v * v, 1e-9 * 0.5 * m * v0 * v0) << "check " << k;
+        EXPECT_GE(seen[k].wallSeconds, k == 0 ? 0.0 : seen[k - 1].wallSeconds);
+    }
+    // at most one line per progressSeconds: none in a settling this short
+    auto quiet = freeFlight({demTest::group("fines", "glass", diameter)}, dt);
+    quiet->addParticle(0, diameter, Vec3::Zero(), Vec3(0, 0, v0));
+    long calls = 0;
+    dem::settleStage(*quiet, stage, dt, dt, [&](const dem::SettleProgress&) { ++calls; }, 3600.0);
+    EXPECT_EQ(calls, 0);
 }

@@ -8,6 +8,7 @@
 
 #include "demLib/Params.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -84,9 +85,22 @@ struct SettleReport
     std::size_t mobile = 0;   ///< mobile particles at the end (before the freezing)
 };
 
+/// How far a settling has gone, for a progress line: DEM time settled,
+/// kinetic energy per mobile particle (J), steps, wall seconds.
+struct SettleProgress
+{
+    double time = 0;
+    double kineticEnergy = 0;
+    long steps = 0;
+    double wallSeconds = 0;
+};
+
 /// The settling of a stage at settleTimeStep, then the run's step
 /// runTimeStep again, and the freezing of the stage's group if asked.
-SettleReport settleStage(System& s, const PreparationStage& stage, double settleTimeStep, double runTimeStep);
+/// progress, if given, is called after a check (every checkInterval steps)
+/// at most once every progressSeconds of wall time.
+SettleReport settleStage(System& s, const PreparationStage& stage, double settleTimeStep, double runTimeStep,
+    const std::function<void(const SettleProgress&)>& progress = {}, double progressSeconds = 10);
 
 /// What a trim did.
 struct TrimReport

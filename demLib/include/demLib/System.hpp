@@ -7,6 +7,7 @@
 #include "demLib/ThreadTuner.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <atomic>
 #include <memory>
 #include <string>
@@ -184,8 +185,11 @@ public:
     void step(long n = 1);
     /// Step until the kinetic energy per mobile particle falls below
     /// threshold (J), checked every checkInterval steps, or maxTime elapses.
-    /// Returns true if it settled.
-    bool settle(double threshold, double maxTime, long checkInterval = 1000);
+    /// Returns true if it settled. afterCheck, if given, is called after
+    /// each check that does not end it with the kinetic energy per mobile
+    /// particle (J), e.g. for a progress line.
+    bool settle(double threshold, double maxTime, long checkInterval = 1000,
+        const std::function<void(double)>& afterCheck = {});
 
     // ---- state ----
     const Particles& particles() const { return p_; }
