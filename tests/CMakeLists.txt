@@ -39,6 +39,7 @@ percolationTest(wallContactTest unit unit/WallContactTest.cpp)
 percolationTest(dragLawTest unit unit/DragLawTest.cpp)
 percolationTest(voidFractionTest unit unit/VoidFractionTest.cpp)
 percolationTest(holdUpTest unit unit/HoldUpTest.cpp)
+percolationTest(holdUpProfilesTest unit unit/HoldUpProfilesTest.cpp)
 
 percolationTest(normalImpactTest verification verification/NormalImpactTest.cpp)
 percolationTest(obliqueImpactTest verification verification/ObliqueImpactTest.cpp)
