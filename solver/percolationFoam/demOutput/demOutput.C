@@ -157,7 +157,8 @@ Foam::autoPtr<Foam::OFstream> Foam::demOutput::openSeries
     const Time& runTime,
     bool restart,
     label timeColumn,
-    const std::vector<std::string>& header
+    const std::vector<std::string>& header,
+    bool before
 )
 {
     if (!writes())
@@ -165,8 +166,9 @@ Foam::autoPtr<Foam::OFstream> Foam::demOutput::openSeries
         return nullptr;
     }
 
-    // Lines kept from an existing file (restart): '#' lines and the rows
-    // up to the start time
+    // Lines kept from an existing file (restart): '#' lines, the rows up to
+    // the start time (before: the rows before it) and the empty lines that
+    // follow a kept row (the ends of blocks)
     std::vector<std::string> kept;
     label dropped = 0;
     if (restart)
@@ -188,24 +190,28 @@ Foam::autoPtr<Foam::OFstream> Foam::demOutput::openSeries
         const scalar tStart = runTime.startTime().value();
         const scalar tol = 1e-9*max(runTime.deltaTValue(), SMALL);
         std::string line;
+        bool rowKept = true;
         while (std::getline(lines, line))
         {
             std::istringstream ss(line);
             std::string col;
             for (label i = 0; i <= timeColumn && (ss >> col); ++i)
             {}
-            if (line.empty() || line[0] == '#')
+            if ((line.empty() && rowKept) || (!line.empty() && line[0] == '#'))
             {
                 kept.push_back(line);
                 continue;
             }
             double t = 0;
             std::istringstream ts(col);
-            if ((ts >> t) && t <= tStart + tol)
+            rowKept =
+                !line.empty() && bool(ts >> t)
+             && (before ? t < tStart - tol : t <= tStart + tol);
+            if (rowKept)
             {
                 kept.push_back(line);
             }
-            else
+            else if (!line.empty())
             {
                 ++dropped;
             }

@@ -113,7 +113,10 @@ public:
 
         //- A series file ready for new rows: on restart its '#' lines and
         //- the rows whose time (column timeColumn, from 0) is not after
-        //- the start time are kept, else header (lines without the '#')
+        //- the start time are kept (before: the rows whose time is before
+        //- it, for events at the start of a step, which follow the
+        //- checkpoint of that time), with the empty lines after a kept row
+        //- (the blocks of a profile), else header (lines without the '#')
         //- is written. Null on the processes that do not write (writes())
         static autoPtr<OFstream> openSeries
         (
@@ -121,7 +124,8 @@ public:
             const Time& runTime,
             bool restart,
             label timeColumn,
-            const std::vector<std::string>& header
+            const std::vector<std::string>& header,
+            bool before = false
         );
 
 

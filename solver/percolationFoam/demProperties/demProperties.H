@@ -127,7 +127,9 @@ struct demFeedParams
 
 //- Hold-up statistics (holdUp { ... }): the particles of a group in the bed
 //- at rest and moving, and the steady state of the feed and the outflow,
-//- written to postProcessing/holdUp/<startTime>/holdUp.dat
+//- written to postProcessing/holdUp/<startTime>/holdUp.dat; their profiles
+//- along the height and the radius, the fluxes through horizontal planes
+//- and the residence times of the fed particles that left
 struct demHoldUpParams
 {
     bool enabled = false;
@@ -140,6 +142,13 @@ struct demHoldUpParams
     label stepsPerSample = 1;
     scalar window = 0;        // s: the steady-state window; 0: off
     scalar tolerance = 0.05;  // |out rate - feed rate| / feed rate
+
+    // Profiles, plane fluxes and residence times (holdUpStatistics)
+    label heightBins = 10;    // slabs over the bed, >= 1
+    label radialBins = 4;     // annuli over the column's radius (with column)
+    word packing;             // the bed's group: its void by bin (optional)
+    std::vector<scalar> fluxPlanes;        // m; default zTop, middle, zBottom
+    std::vector<scalar> residenceQuantiles{0.1, 0.5, 0.9};
 };
 
 

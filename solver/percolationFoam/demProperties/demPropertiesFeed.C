@@ -65,7 +65,8 @@ void Foam::demProperties::readHoldUp
     (
         {
             "group", "zBottom", "zTop", "column", "staticSpeed", "interval",
-            "window", "tolerance"
+            "window", "tolerance", "heightBins", "radialBins", "packing",
+            "fluxPlanes", "residenceQuantiles"
         },
         "hold-up statistics"
     );
@@ -116,6 +117,101 @@ void Foam::demProperties::readHoldUp
             }
         }
         h.column = d.nameOf("column", cylinders, "vertical cylinder wall");
+    }
+
+    // The profiles: slabs over the bed, annuli over the column's radius
+    h.heightBins = d.getOrDefault<label>("heightBins", h.heightBins);
+    d.require
+    (
+        "heightBins",
+        h.heightBins,
+        h.heightBins >= 1 && h.heightBins <= 10000,
+        "1 to 10000 slabs"
+    );
+    if (d.found("radialBins") || !h.column.empty())
+    {
+        h.radialBins = d.getOrDefault<label>("radialBins", h.radialBins);
+        d.require
+        (
+            "radialBins",
+            h.radialBins,
+            h.radialBins >= 0 && h.radialBins <= 10000
+         && (h.radialBins == 0 || !h.column.empty()),
+            h.column.empty()
+          ? std::string
+            (
+                "0 without holdUp.column (the annuli need the column's"
+                " radius)"
+            )
+          : std::string("0 to 10000 annuli")
+        );
+    }
+    else
+    {
+        h.radialBins = 0;
+    }
+    if (d.found("packing"))
+    {
+        wordList others;
+        for (const word& g : groupNames())
+        {
+            if (g != h.group)
+            {
+                others.append(g);
+            }
+        }
+        h.packing =
+            d.nameOf
+            (
+                "packing",
+                others,
+                "particle group (the bed's, not holdUp.group)"
+            );
+    }
+
+    // The planes of the fluxes: default the bed's top, middle and bottom
+    const scalarList planes =
+        d.getOrDefault<scalarList>
+        (
+            "fluxPlanes",
+            scalarList({h.zTop, 0.5*(h.zBottom + h.zTop), h.zBottom})
+        );
+    d.require
+    (
+        "fluxPlanes",
+        planes,
+        planes.size() >= 1,
+        "a list of at least one height (m)"
+    );
+    for (const scalar z : planes)
+    {
+        d.require
+        (
+            "fluxPlanes",
+            planes,
+            std::isfinite(z),
+            "a list of finite heights (m)"
+        );
+        h.fluxPlanes.push_back(z);
+    }
+
+    const scalarList quantiles =
+        d.getOrDefault<scalarList>
+        (
+            "residenceQuantiles",
+            scalarList({0.1, 0.5, 0.9})
+        );
+    h.residenceQuantiles.clear();
+    for (const scalar q : quantiles)
+    {
+        d.require
+        (
+            "residenceQuantiles",
+            quantiles,
+            q >= 0 && q <= 1,
+            "a list of fractions between 0 and 1 (0.5: the median)"
+        );
+        h.residenceQuantiles.push_back(q);
     }
 }
 

@@ -19,8 +19,23 @@
 #     (the spheres are at v_t within the slab: their relaxation time is
 #     19 ms and they fall 10 mm before it; the count of about 87 moves by
 #     1-3 from row to row); every sphere in the slab moving (static 0);
+#   - the profiles and fluxes against holdUp.dat: in every block of
+#     heightProfile.dat the slabs add up to the spheres at rest and moving
+#     in the bed, and to their masses (1e-9); in planeFlux.dat the net
+#     downward crossings summed over the rows are, through the bed's
+#     bottom, the exited spheres and those below the bed at the end (the
+#     mass likewise, 1e-9), through its top the fed less those above it;
+#   - the residence times: a row of residenceByParticle.dat for every exit,
+#     each with the time of exits.dat and the feed time of fed.dat for its
+#     id; the last row of residence.dat counts them all, with their mean;
+#     the mean against the fall time from rest of a sphere from the middle
+#     of the feed box to the exit plane with the singleSphere law (within
+#     5 %, as the hold-up);
 #   - a restart at 0.4 s continues the feed exactly: at 0.8 s the same fed
-#     count, balance 0 in every row after the restart.
+#     count, balance 0 in every row after the restart; fed.dat,
+#     residenceByParticle.dat, residence.dat, planeFlux.dat and
+#     heightProfile.dat as the uninterrupted run's (every number within
+#     1e-9 relative).
 #
 #   run.sh [runDir]     runDir: where the runs go (default: mktemp)
 #------------------------------------------------------------------------------
@@ -90,6 +105,83 @@ awk -v rate="$rate" -v L="$(awk -v a="$zTop" -v b="$zBottom" 'BEGIN { print a - 
         exit (n >= 10 && worst <= 0.05 && err <= 0.05 && err >= -0.05 && !staticBad) ? 0 : 1
     }' "$file" || fail "the steady hold-up is off rate x height / terminal velocity, or the outflow off the feed (see above)"
 
+#--- the profiles and the plane fluxes against holdUp.dat
+dir="$full/postProcessing/holdUp/0"
+for f in heightProfile.dat planeFlux.dat fed.dat residenceByParticle.dat residence.dat; do
+    [ -f "$dir/$f" ] || fail "no $dir/$f"
+done
+awk 'FNR == 1 { file++ }
+     /^#/ || NF == 0 { next }
+     file == 1 { atRest[$1] = $5; moving[$1] = $6; mAtRest[$1] = $12; mMoving[$1] = $13; next }
+     { n[$1] += $5; m[$1] += $6; ma[$1] += $7; mm[$1] += $8 }
+     function off(a, b) { return (a - b > 1e-9 * (a + b) || b - a > 1e-9 * (a + b)) }
+     END {
+         for (t in n) {
+             blocks++
+             if (!(t in atRest)) { printf "profile at t = %s: no row of holdUp.dat\n", t; bad = 1; continue }
+             if (n[t] != atRest[t] || m[t] != moving[t] || off(ma[t], mAtRest[t]) || off(mm[t], mMoving[t])) {
+                 printf "t = %s: slabs %d at rest, %d moving (%g, %g kg); holdUp.dat %d, %d (%g, %g kg)\n", t, n[t], m[t], ma[t], mm[t], atRest[t], moving[t], mAtRest[t], mMoving[t]
+                 bad = 1
+             }
+         }
+         printf "heightProfile.dat: %d blocks, each adding up to the bed of holdUp.dat\n", blocks
+         exit (blocks >= 80 && !bad) ? 0 : 1
+     }' "$file" "$dir/heightProfile.dat" ||
+    fail "the height profile does not add up to the bed's totals (see above)"
+# planes: zTop, middle, zBottom (the default); columns per plane k (1-3):
+# down up massDown massUp flux from 3 + 5 (k - 1)
+awk 'FNR == 1 { file++ }
+     /^#/ || NF == 0 { next }
+     file == 1 { fed = $2; above = $7; below = $8; exited = $9; if ($4 > 0) m1 = $11 / $4; next }
+     { rows++; for (k = 1; k <= 3; k++) { c = 3 + 5 * (k - 1); net[k] += $c - $(c + 1); netMass[k] += $(c + 2) - $(c + 3) } }
+     END {
+         outOfBed = exited + below
+         e = netMass[3] - outOfBed * m1; if (e < 0) e = -e
+         printf "planeFlux.dat: %d rows; net down through the bottom %d (exited %d + below %d), %.10g kg (%.10g kg); through the top %d (fed %d - above %d)\n", rows, net[3], exited, below, netMass[3], outOfBed * m1, net[1], fed, above
+         exit (rows >= 80 && net[3] == outOfBed && e <= 1e-9 * netMass[3] && net[1] == fed - above) ? 0 : 1
+     }' "$file" "$dir/planeFlux.dat" ||
+    fail "the crossings of the bed's bottom or top do not add up to the exited and fed spheres (see above)"
+
+#--- the residence times: every exit, with its feed and exit times
+exitsFile="$full/postProcessing/exits/0/exits.dat"
+awk 'FNR == 1 { file++ }
+     /^#/ || NF == 0 { next }
+     file == 1 { exitAt[$1] = $3; exits++; next }
+     file == 2 { fedAt[$2] = $1; next }
+     file == 3 {
+         rows++; sum += $4
+         if (!($1 in exitAt) || $3 != exitAt[$1]) { printf "id %s: exited at %s, exits.dat %s\n", $1, $3, exitAt[$1]; bad = 1 }
+         if (!($1 in fedAt) || $2 != fedAt[$1]) { printf "id %s: fed at %s, fed.dat %s\n", $1, $2, fedAt[$1]; bad = 1 }
+         d = $4 - ($3 - $2); if (d < 0) d = -d; if (d > 1e-9) { printf "id %s: residence %s\n", $1, $4; bad = 1 }
+         next
+     }
+     { passed = $2; unknown = $3; mean = $4 }
+     END {
+         m = rows > 0 ? sum / rows : 0
+         d = mean - m; if (d < 0) d = -d
+         printf "residenceByParticle.dat: %d rows for %d exits; residence.dat at the end: %d passed, %d unknown, mean %.6g s (the rows: %.6g s)\n", rows, exits, passed, unknown, mean, m
+         exit (rows == exits && rows > 100 && passed == rows && unknown == 0 && d <= 1e-9 * m && !bad) ? 0 : 1
+     }' "$exitsFile" "$dir/fed.dat" "$dir/residenceByParticle.dat" "$dir/residence.dat" ||
+    fail "the residence times do not pair every exit with its feed (see above)"
+boxMin=$(entry feed/region/boxMin | tr -d '()' | awk '{print $3}')
+boxMax=$(entry feed/region/boxMax | tr -d '()' | awk '{print $3}')
+exitZ=$(entry exit/point | tr -d '()' | awk '{print $3}')
+awk -v z0="$(awk -v a="$boxMin" -v b="$boxMax" 'BEGIN { print 0.5 * (a + b) }')" -v zExit="$exitZ" \
+    -v rho="$rho" -v mu="$mu" -v rhoP="$rhoP" -v d="$d" -v g="$g" '
+    function drag(v,   re) { re = rho * d * v / mu; return 3 * pi * mu * d * v * (1 + 0.15 * re^0.687) }
+    BEGIN { pi = atan2(0, -1) }
+    !/^#/ { mean = $4 }
+    END {
+        V = pi * d^3 / 6; w = (rhoP - rho) * V * g; m = rhoP * V
+        # the fall from rest, velocity Verlet-like midpoint steps of 1 us
+        z = z0; v = 0; t = 0; h = 1e-6
+        while (z > zExit) { a1 = (w - drag(v)) / m; vh = v + 0.5 * h * a1; z -= h * vh; v = vh + 0.5 * h * (w - drag(vh)) / m; t += h }
+        err = (mean - t) / t
+        printf "mean residence %.5f s against the fall from rest of %.4f m to the exit, %.5f s: error %+.2f%% (limit 5%%)\n", mean, z0 - zExit, t, 100 * err
+        exit (err <= 0.05 && err >= -0.05) ? 0 : 1
+    }' "$dir/residence.dat" ||
+    fail "the mean residence time is off the fall time of a sphere from the feed to the exit (see above)"
+
 #--- a restart continues the feed exactly
 restarted="$base/restarted"
 stoppedRunCopy "$full" "$restarted" 0.4
@@ -105,5 +197,19 @@ awk '!/^#/ && $1 + 0 > 0.4 + 1e-9 { n++; if ($10 != 0) bad = 1; fed = $2 }
     echo "restarted at 0.4 s: $n rows after the restart, fed $fed by the end (uninterrupted: $expectFed), balance 0: $([ "$bad" = 0 ] && echo yes || echo no)"
     [ "${n:-0}" -ge 40 ] && [ "$fed" = "$expectFed" ] && [ "$bad" = 0 ]
 } || fail "the restarted run did not continue the feed exactly"
+for f in fed.dat residenceByParticle.dat residence.dat planeFlux.dat heightProfile.dat; do
+    paste -d '|' "$dir/$f" "$restarted/postProcessing/holdUp/0/$f" |
+    awk -F '|' -v f="$f" '
+        { n++; na = split($1, a, " "); nb = split($2, b, " ")
+          if (na != nb) { printf "%s line %d: %s | %s\n", f, n, $1, $2; bad = 1; next }
+          for (i = 1; i <= na; i++) if (a[i] != b[i]) {
+              x = a[i] - b[i]; if (x < 0) x = -x; s = (a[i] < 0 ? -a[i] : a[i]) + (b[i] < 0 ? -b[i] : b[i])
+              if (a[i] !~ /^-?[0-9.e+-]+$/ || x > 1e-9 * s) { printf "%s line %d: %s | %s\n", f, n, $1, $2; bad = 1; next }
+          } }
+        END { exit (n > 1 && !bad) ? 0 : 1 }' || fail "$f of the restarted run differs from the uninterrupted run's"
+    [ "$(wc -l < "$dir/$f")" = "$(wc -l < "$restarted/postProcessing/holdUp/0/$f")" ] ||
+        fail "$f of the restarted run has another number of lines"
+done
+echo "restarted at 0.4 s: fed.dat, residenceByParticle.dat, residence.dat, planeFlux.dat and heightProfile.dat as the uninterrupted run's"
 
 echo "PASS: fed_spheres_hold_up_rate_times_height_over_terminal_velocity ($base)"
