@@ -94,7 +94,7 @@ for dir in "$@"; do
         [ "$kind" = height ] && edge="z [m]" || edge="r [m]"
         echo "| $edge | at rest [kg/m3] | moving [kg/m3] | void fraction | void filled at rest | moving |"
         echo "|---|---|---|---|---|---|"
-        awk '!/^#/ { printf "| %s-%s | %.4g +- %.2g | %.4g +- %.2g | %.3f | %.2e | %.2e |\n", $1, $2, $3, $4, $5, $6, $7, $9, $11 }' "$f"
+        awk '!/^#/ { printf "| %s-%s | %.3f [%.3f, %.3f] | %.3f [%.3f, %.3f] | %.3f | %.2e | %.2e |\n", $1, $2, $3, $3 - $4, $3 + $4, $5, $5 - $6, $5 + $6, $7, $9, $11 }' "$f"
         echo ""
     done
 
@@ -138,9 +138,10 @@ echo "|---|---|---|---|---|---|---|---|---|---|"
 echo "$summary" | awk '
     NF == 3 { if (u0 != "") out(); u0 = $1; n = $2; t = $3; nr = 0; next }
     NF > 3 { nr++; nc = NF; for (j = 1; j <= NF; j++) v[nr, j] = $j }
-    function ci(j,   m, q, r) { m = 0; q = 0; for (r = 1; r <= nr; r++) m += v[r, j]; m /= nr
+    function ci(j,   m, q, r, h) { m = 0; q = 0; for (r = 1; r <= nr; r++) m += v[r, j]; m /= nr
         for (r = 1; r <= nr; r++) q += (v[r, j] - m)^2
-        return sprintf("%.4g +- %.2g", m, nr > 1 ? t * sqrt(q / (nr - 1) / nr) : 0) }
+        h = nr > 1 ? t * sqrt(q / (nr - 1) / nr) : 0
+        return sprintf("%.4g [%.4g, %.4g]", m, m - h, m + h) }
     function out(   j, s, ok, r) { np = nc - 8; s = ci(1); for (j = 2; j <= np; j++) s = s ", " ci(j)
         ok = 0; for (r = 1; r <= nr; r++) ok += v[r, nc]
         printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %d of %d |\n", u0, s, ci(np + 1), ci(np + 2), ci(np + 3), ci(np + 4), ci(np + 5), ci(np + 6), ci(np + 7), ok, nr }
