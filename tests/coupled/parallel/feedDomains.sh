@@ -11,7 +11,11 @@
 #   - nothing lost or made: balance = 0 in every row of holdUp.dat and
 #     fed = floor(500 t);
 #   - the hold-up: the mean of inBed over the rows from 0.4 s on (the
-#     steady state of the serial test) within 5 % of the serial run's.
+#     steady state of the serial test) within 5 % of the serial run's;
+#   - the feed and exit records of the divided run: each particle fed once
+#     in fed.dat, a row of residenceByParticle.dat for each exit, and the
+#     net crossings of the bed's bottom (planeFlux.dat) the exited and
+#     those below the bed at the end.
 #
 #   feedDomains.sh [runDir]     runDir: where the runs go (default: mktemp)
 #------------------------------------------------------------------------------
@@ -52,4 +56,17 @@ mp="$(meanInBed "$table")"
 awk -v a="$ms" -v b="$mp" 'BEGIN { d = (b - a) / a; if (d < 0) d = -d; exit !(a > 0 && d <= 0.05) }' ||
     fail "2 ranks: mean hold-up $mp against $ms serially (limit 5 %)"
 echo "2 ranks, DEM divided: balance 0 in every row; mean hold-up from 0.4 s $mp against $ms serially (limit 5 %)"
+
+records="$dir/postProcessing/holdUp/0"
+awk 'FNR == 1 { f++ }
+     /^#/ || NF == 0 { next }
+     f == 1 { fed = $2; below = $8; exited = $9; next }
+     f == 2 { n++; if (seen[$2]++) twice++; next }
+     f == 3 { passed++; next }
+     { net += $13 - $14 }
+     END {
+         printf "2 ranks: fed.dat %d rows (fed %d, %d twice); residenceByParticle.dat %d rows (exited %d); net down through the bottom %d (exited + below %d)\n", n, fed, twice, passed, exited, net, exited + below
+         exit (n == fed && !twice && passed == exited && net == exited + below) ? 0 : 1
+     }' "$table" "$records/fed.dat" "$records/residenceByParticle.dat" "$records/planeFlux.dat" ||
+    fail "2 ranks: the feed, exit or crossing records miss particles (above)"
 echo "PASS"
