@@ -98,11 +98,12 @@ void Foam::holdUpStatistics::openProfileFiles(bool restart)
 {
     const fileName dir(demOutput::seriesDir(runTime_, "holdUp", restart));
     const std::string group(params_.group);
-    auto describe = [](const std::string& what, scalar v)
+    // A number for the headers, to 10 digits
+    auto num = [](scalar v)
     {
         std::ostringstream os;
         os.precision(10);
-        os << what << v;
+        os << v;
         return os.str();
     };
     const std::string binColumns =
@@ -123,10 +124,10 @@ void Foam::holdUpStatistics::openProfileFiles(bool restart)
             {
                 "Hold-up profile of group " + group + " along the height: "
                 + std::to_string(bins_.heightBins) + " slabs of "
-                + describe("", bins_.binHeight()) + " m from z = "
-                + describe("", bins_.zBottom) + " m, each over the column's"
+                + num(bins_.binHeight()) + " m from z = "
+                + num(bins_.zBottom) + " m, each over the column's"
                 " section; at rest below "
-                + describe("", params_.staticSpeed) + " m/s; a block of"
+                + num(params_.staticSpeed) + " m/s; a block of"
                 " rows every interval, an empty line after each",
                 perBin,
                 "time[s] bin zLow[m] zHigh[m]" + binColumns
@@ -144,12 +145,12 @@ void Foam::holdUpStatistics::openProfileFiles(bool restart)
                 {
                     "Hold-up profile of group " + group + " along the"
                     " radius: " + std::to_string(bins_.radialBins)
-                    + " annuli of " + describe("", bins_.binWidth())
+                    + " annuli of " + num(bins_.binWidth())
                     + " m about the axis of " + std::string(params_.column)
-                    + " at (" + describe("", bins_.axisX) + ", "
-                    + describe("", bins_.axisY) + "), each over the bed "
-                    + describe("", bins_.zBottom) + " <= z <= "
-                    + describe("", bins_.zTop) + " m; a block of rows every"
+                    + " at (" + num(bins_.axisX) + ", "
+                    + num(bins_.axisY) + "), each over the bed "
+                    + num(bins_.zBottom) + " <= z <= "
+                    + num(bins_.zTop) + " m; a block of rows every"
                     " interval, an empty line after each",
                     perBin,
                     "time[s] bin rLow[m] rHigh[m]" + binColumns
@@ -162,7 +163,7 @@ void Foam::holdUpStatistics::openProfileFiles(bool restart)
     for (std::size_t k = 0; k < params_.fluxPlanes.size(); ++k)
     {
         const std::string n(std::to_string(k + 1));
-        planes += describe(k ? ", " : "", params_.fluxPlanes[k]);
+        planes += (k ? ", " : "") + num(params_.fluxPlanes[k]);
         fluxColumns +=
             " down" + n + " up" + n + " massDown" + n + "[kg] massUp" + n
           + "[kg] flux" + n + "[kg/(m2 s)]";
@@ -224,7 +225,7 @@ void Foam::holdUpStatistics::openProfileFiles(bool restart)
     std::string quantiles;
     for (const scalar q : params_.residenceQuantiles)
     {
-        quantiles += describe(" q", 100*q) + "[s]";
+        quantiles += " q" + num(100*q) + "[s]";
     }
     residenceFile_ =
         demOutput::openSeries
@@ -598,7 +599,8 @@ long Foam::holdUpStatistics::feed(dem::System& system)
     const dem::Particles& p = system.particles();
     if (params_.enabled && group_ == system.groupIndex(ins.group))
     {
-        for (std::size_t i = p.size() - std::size_t(inserted); i < p.size(); ++i)
+        const std::size_t first = p.size() - std::size_t(inserted);
+        for (std::size_t i = first; i < p.size(); ++i)
         {
             crossings_.track(p.id[i], p.x[i].z(), p.mass[i]);
             if (fedFile_.valid())
