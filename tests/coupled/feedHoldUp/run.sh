@@ -19,9 +19,13 @@
 #     (the spheres are at v_t within the slab: their relaxation time is
 #     19 ms and they fall 10 mm before it; the count of about 87 moves by
 #     1-3 from row to row); every sphere in the slab moving (static 0);
-#   - the profiles and fluxes against holdUp.dat: in every block of
-#     heightProfile.dat the slabs add up to the spheres at rest and moving
-#     in the bed, and to their masses (1e-9); in planeFlux.dat the net
+#   - the profiles and fluxes against holdUp.dat (the case's cylinder about
+#     the box, which no sphere reaches, is their column): in every block of
+#     heightProfile.dat and radialProfile.dat the bins add up to the
+#     spheres at rest and moving in the bed, and to their masses, and each
+#     bin's kg/m3 times its volume is its mass (1e-9); the flux per m2 of
+#     section times the section and the interval is the net mass of a row
+#     through each plane; in planeFlux.dat the net
 #     downward crossings summed over the rows are, through the bed's
 #     bottom, the exited spheres and those below the bed at the end (the
 #     mass likewise, 1e-9), through its top the fed less those above it;
@@ -33,9 +37,9 @@
 #     5 %, as the hold-up);
 #   - a restart at 0.4 s continues the feed exactly: at 0.8 s the same fed
 #     count, balance 0 in every row after the restart; fed.dat,
-#     residenceByParticle.dat, residence.dat, planeFlux.dat and
-#     heightProfile.dat as the uninterrupted run's (every number within
-#     1e-9 relative).
+#     residenceByParticle.dat, residence.dat, planeFlux.dat,
+#     heightProfile.dat and radialProfile.dat as the uninterrupted run's
+#     (every number within 1e-9 relative).
 #
 #   run.sh [runDir]     runDir: where the runs go (default: mktemp)
 #------------------------------------------------------------------------------
@@ -107,27 +111,50 @@ awk -v rate="$rate" -v L="$(awk -v a="$zTop" -v b="$zBottom" 'BEGIN { print a - 
 
 #--- the profiles and the plane fluxes against holdUp.dat
 dir="$full/postProcessing/holdUp/0"
-for f in heightProfile.dat planeFlux.dat fed.dat residenceByParticle.dat residence.dat; do
+for f in heightProfile.dat radialProfile.dat planeFlux.dat fed.dat residenceByParticle.dat residence.dat; do
     [ -f "$dir/$f" ] || fail "no $dir/$f"
 done
-awk 'FNR == 1 { file++ }
+R=$(entry walls/column/radius)
+[ -n "$R" ] || fail "cannot read walls/column/radius from the case (foamDictionary)"
+# profileAgrees kind FILE: every block adds up to the bed's counts and
+# masses of holdUp.dat, and kg/m3 x the bin's volume (slab: pi R^2 dz;
+# annulus: pi (r1^2 - r0^2) (zTop - zBottom)) is the bin's mass
+profileAgrees()
+{
+    awk -v kind="$1" -v R="$R" -v H="$(awk -v a="$zTop" -v b="$zBottom" 'BEGIN { print a - b }')" '
+     BEGIN { pi = atan2(0, -1) }
+     FNR == 1 { file++ }
      /^#/ || NF == 0 { next }
      file == 1 { atRest[$1] = $5; moving[$1] = $6; mAtRest[$1] = $12; mMoving[$1] = $13; next }
-     { n[$1] += $5; m[$1] += $6; ma[$1] += $7; mm[$1] += $8 }
      function off(a, b) { return (a - b > 1e-9 * (a + b) || b - a > 1e-9 * (a + b)) }
+     {
+         n[$1] += $5; m[$1] += $6; ma[$1] += $7; mm[$1] += $8
+         V = kind == "height" ? pi * R * R * ($4 - $3) : pi * ($4 * $4 - $3 * $3) * H
+         if (off($9 * V, $7) || off($10 * V, $8)) { printf "t = %s, bin %s: %s, %s kg/m3 x %g m3 against %s, %s kg\n", $1, $2, $9, $10, V, $7, $8; bad = 1 }
+     }
      END {
          for (t in n) {
              blocks++
              if (!(t in atRest)) { printf "profile at t = %s: no row of holdUp.dat\n", t; bad = 1; continue }
              if (n[t] != atRest[t] || m[t] != moving[t] || off(ma[t], mAtRest[t]) || off(mm[t], mMoving[t])) {
-                 printf "t = %s: slabs %d at rest, %d moving (%g, %g kg); holdUp.dat %d, %d (%g, %g kg)\n", t, n[t], m[t], ma[t], mm[t], atRest[t], moving[t], mAtRest[t], mMoving[t]
+                 printf "t = %s: bins %d at rest, %d moving (%g, %g kg); holdUp.dat %d, %d (%g, %g kg)\n", t, n[t], m[t], ma[t], mm[t], atRest[t], moving[t], mAtRest[t], mMoving[t]
                  bad = 1
              }
          }
-         printf "heightProfile.dat: %d blocks, each adding up to the bed of holdUp.dat\n", blocks
+         printf "%sProfile.dat: %d blocks, each adding up to the bed of holdUp.dat, kg/m3 x volume = kg in every bin\n", kind, blocks
          exit (blocks >= 80 && !bad) ? 0 : 1
-     }' "$file" "$dir/heightProfile.dat" ||
-    fail "the height profile does not add up to the bed's totals (see above)"
+     }' "$file" "$dir/$1Profile.dat"
+}
+profileAgrees height || fail "the height profile does not add up to the bed's totals (see above)"
+profileAgrees radial || fail "the radial profile does not add up to the bed's totals (see above)"
+# the flux per m2 of the column's section: flux x pi R^2 x interval is the
+# net mass down of the row, for every plane
+awk -v A="$(awk -v R="$R" 'BEGIN { printf "%.17g", atan2(0, -1) * R * R }')" '
+    /^#/ || NF == 0 { next }
+    { for (c = 3; c + 4 <= NF; c += 5) { net = $(c + 2) - $(c + 3); x = $(c + 4) * A * $2 - net; if (x < 0) x = -x
+          if (x > 1e-9 * ($(c + 2) + $(c + 3))) { printf "t = %s: flux %s x %g m2 x %s s against %g kg\n", $1, $(c + 4), A, $2, net; bad = 1 } } }
+    END { if (!bad) print "planeFlux.dat: flux x section x interval = the net mass down of every row and plane"; exit bad ? 1 : 0 }' "$dir/planeFlux.dat" ||
+    fail "the flux per m2 of section does not give the net mass through a plane (see above)"
 # planes: zTop, middle, zBottom (the default); columns per plane k (1-3):
 # down up massDown massUp flux from 3 + 5 (k - 1)
 awk 'FNR == 1 { file++ }
@@ -197,7 +224,7 @@ awk '!/^#/ && $1 + 0 > 0.4 + 1e-9 { n++; if ($10 != 0) bad = 1; fed = $2 }
     echo "restarted at 0.4 s: $n rows after the restart, fed $fed by the end (uninterrupted: $expectFed), balance 0: $([ "$bad" = 0 ] && echo yes || echo no)"
     [ "${n:-0}" -ge 40 ] && [ "$fed" = "$expectFed" ] && [ "$bad" = 0 ]
 } || fail "the restarted run did not continue the feed exactly"
-for f in fed.dat residenceByParticle.dat residence.dat planeFlux.dat heightProfile.dat; do
+for f in fed.dat residenceByParticle.dat residence.dat planeFlux.dat heightProfile.dat radialProfile.dat; do
     paste -d '|' "$dir/$f" "$restarted/postProcessing/holdUp/0/$f" |
     awk -F '|' -v f="$f" '
         { n++; na = split($1, a, " "); nb = split($2, b, " ")
@@ -210,6 +237,6 @@ for f in fed.dat residenceByParticle.dat residence.dat planeFlux.dat heightProfi
     [ "$(wc -l < "$dir/$f")" = "$(wc -l < "$restarted/postProcessing/holdUp/0/$f")" ] ||
         fail "$f of the restarted run has another number of lines"
 done
-echo "restarted at 0.4 s: fed.dat, residenceByParticle.dat, residence.dat, planeFlux.dat and heightProfile.dat as the uninterrupted run's"
+echo "restarted at 0.4 s: fed.dat, residenceByParticle.dat, residence.dat, planeFlux.dat, heightProfile.dat and radialProfile.dat as the uninterrupted run's"
 
 echo "PASS: fed_spheres_hold_up_rate_times_height_over_terminal_velocity ($base)"
