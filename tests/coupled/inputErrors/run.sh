@@ -89,6 +89,17 @@ expectError unknownRollingModel \
 expectError negativeSpatialSort \
     's/^\( *rollingModel *none;\)/\1 spatialSortFrom -5;/' 'spatialSortFrom' \
     "simulation.spatialSortFrom = -5" "valid: >= 0"
+# a holdUp dictionary appended, one keyword a line; the profiles' keywords
+holdUpWith="s/^\\(particlesFile .*\\)/\\1\\nholdUp\\n{\\n    group sphere;\\n    zBottom 0;\\n    zTop 0.1;\\n    interval 0.01;"
+expectError holdUpAnnuliWithoutColumn \
+    "$holdUpWith\\n    radialBins 3;\\n}/" 'radialBins 3' \
+    "Invalid holdUp.radialBins = 3" "valid: 0 without holdUp.column"
+expectError holdUpQuantileAboveOne \
+    "$holdUpWith\\n    residenceQuantiles (0.5 2);\\n}/" 'residenceQuantiles' \
+    "Invalid holdUp.residenceQuantiles" "valid: a list of fractions between 0 and 1"
+expectError holdUpUnknownPacking \
+    "$holdUpWith\\n    packing bed;\\n}/" 'packing bed' \
+    "Unknown particle group (the bed's, not holdUp.group) 'bed' in holdUp.packing"
 expectError unknownTopLevel \
     's/^gas *off;/gaz off;/' 'gaz' \
     "Unknown keyword 'gaz' in demProperties"
