@@ -169,6 +169,30 @@ TEST(HoldUpProfile, sphereVolumeInBinsIsThatOfItsCapsAndOfItsCylindricalCore)
     }
 }
 
+TEST(HoldUpProfile, withoutAColumnOnlyTheSlabsCountAndNoVolumeIsKnown)
+{
+    // no column (radius 0, no annuli): the slabs still class the particles;
+    // their volume, and the bed's solid in them, are unknown (0)
+    dem::HoldUpBins bins;
+    bins.zBottom = 0;
+    bins.zTop = 0.08;
+    bins.heightBins = 2;
+    dem::Particles p;
+    addParticle(p, 1, Vec3(0.1, 0, 0.01), 0.0, 1);
+    addParticle(p, 1, Vec3(-0.2, 0, 0.07), 1.0, 2);
+    addParticle(p, 0, Vec3(0, 0, 0.04), 0.0, 3, 0.01);
+    const dem::HoldUpProfile prof = dem::sampleHoldUpProfile(p, 1, bins, 0.01);
+    ASSERT_EQ(prof.height.size(), 2u);
+    EXPECT_TRUE(prof.radial.empty());
+    EXPECT_EQ(prof.height[0].atRest, 1);
+    EXPECT_EQ(prof.height[1].moving, 1);
+    EXPECT_EQ(bins.heightBinVolume(), 0);
+    const dem::BinVolumes v = dem::sphereVolumeInBins(p, 0, bins);
+    EXPECT_EQ(v.height[0], 0);
+    EXPECT_EQ(v.height[1], 0);
+    EXPECT_TRUE(v.radial.empty());
+}
+
 TEST(PlaneFlux, crossingsOfASyntheticTrajectoryGiveTheNetDownwardMass)
 {
     // planes at the bed top, mid-bed and bottom; three particles
