@@ -40,6 +40,7 @@ percolationTest(dragLawTest unit unit/DragLawTest.cpp)
 percolationTest(voidFractionTest unit unit/VoidFractionTest.cpp)
 percolationTest(holdUpTest unit unit/HoldUpTest.cpp)
 percolationTest(threadTunerTest unit unit/ThreadTunerTest.cpp)
+percolationTest(holdUpProfilesTest unit unit/HoldUpProfilesTest.cpp)
 
 percolationTest(normalImpactTest verification verification/NormalImpactTest.cpp)
 percolationTest(obliqueImpactTest verification verification/ObliqueImpactTest.cpp)
