@@ -15,7 +15,8 @@
 #                   not different from U0 = 0 at 5 %)
 #
 # the first that holds, in this order. Per sweep, D/d from _D and _d of the
-# runs' constant/demProperties, the feed rate from table.dat, and the
+# runs' constant/demProperties (and their frictions mu_r, _muR, and mu_s),
+# the feed rate from table.dat, and the
 # terminal velocity U_t of a fine alone in the case's gas with the fines'
 # drag law (singleSphere: Schiller-Naumann, Cd = 24/Re (1 + 0.15 Re^0.687)
 # below Re = 1000, 0.44 above), gravity less buoyancy.
@@ -71,10 +72,10 @@ welch()
 }
 
 {
-    echo "# Hold-up regimes per (D/d, feed rate, U0), each U0 against the first of its sweep (Welch, 5 %); cases/holdUp/regimeMap.sh"
+    echo "# Hold-up regimes per (D/d, feed rate, mu_r, U0), each U0 against the first of its sweep (Welch, 5 %); cases/holdUp/regimeMap.sh"
     echo "# regime: 0 free percolation, 1 slowed (moving fines more), 2 loading (fines at rest or their growth rate more), 3 carried over (fines above the bed >= 2 x and more, or lost)"
     echo "# effects: mean at U0 - mean at the first U0; p: two-sided Welch (the regime); pp: two-sided, paired by replicate (the same bed), for information"
-    echo "# 1:Dd[-] 2:d[m] 3:feedRate[1/s] 4:U0[m/s] 5:Ut[m/s] 6:U0/Ut[-] 7:regime[-] 8:name 9:inBed 10:pInBed 11:ppInBed 12:static 13:pStatic 14:ppStatic 15:dynamic 16:pDynamic 17:ppDynamic 18:staticRate[1/s] 19:pStaticRate 20:ppStaticRate 21:above 22:pAbove 23:ppAbove 24:aboveRef 25:aboveMean 26:maxBalance[-] 27:sweep"
+    echo "# 1:Dd[-] 2:d[m] 3:feedRate[1/s] 4:U0[m/s] 5:Ut[m/s] 6:U0/Ut[-] 7:regime[-] 8:name 9:inBed 10:pInBed 11:ppInBed 12:static 13:pStatic 14:ppStatic 15:dynamic 16:pDynamic 17:ppDynamic 18:staticRate[1/s] 19:pStaticRate 20:ppStaticRate 21:above 22:pAbove 23:ppAbove 24:aboveRef 25:aboveMean 26:maxBalance[-] 27:sweep 28:muR[m] 29:muS[-]"
     for sweep in "$@"; do
         table="$sweep/postProcessing/holdUp/table.dat"
         [ -f "$table" ] || { echo "$table missing: run the sweep's Allrun to its end" >&2; exit 1; }
@@ -83,7 +84,8 @@ welch()
         value() { foamDictionary -entry "$1" -value "$dict" 2> /dev/null; }
         d=$(value _d) && D=$(value _D) && rhoP=$(value materials/glass/density) &&
         rhoG=$(value gasCoeffs/density) && mu=$(value gasCoeffs/viscosity) &&
-        g=$(value simulation/gravity | tr -d '()' | awk '{ print sqrt($1 * $1 + $2 * $2 + $3 * $3) }') ||
+        g=$(value simulation/gravity | tr -d '()' | awk '{ print sqrt($1 * $1 + $2 * $2 + $3 * $3) }') &&
+        muR=$(value _muR) && muS=$(value materials/glass/slidingFriction) ||
             { echo "cannot read the properties of $dict (foamDictionary)" >&2; exit 1; }
         ut=$(terminalVelocity "$d" "$rhoP" "$rhoG" "$mu" "$g" | awk '{ print $1 }')
         awk '!/^#/ { print $1, $3, $29 }' "$table" | while read -r u0 feed balance; do
@@ -92,7 +94,7 @@ welch()
             else
                 w=$(welch "$sweep" "U0=$first" "U0=$u0") || exit 1
             fi
-            echo "$D $d $feed $u0 $ut $balance $w $(cd "$sweep" && pwd -P)"
+            echo "$D $d $feed $u0 $ut $balance $w $(cd "$sweep" && pwd -P) $muR $muS"
         done
     done |
     awk '{
@@ -104,7 +106,7 @@ welch()
         else { r = 0; name = "free" }
         printf "%.4g %s %s %s %s %.4f %d %s", Dd, $2, $3, $4, $5, x, r, name
         for (i = 7; i <= 21; i++) printf(i % 3 == 1 ? " %.4g" : " %.3g", $i)
-        printf " %.4g %.4g %s %s\n", $22, $23, $6, $24
+        printf " %.4g %.4g %s %s %s %s\n", $22, $23, $6, $24, $25, $26
     }'
 } > "$out" || exit 1
 cat "$out"
