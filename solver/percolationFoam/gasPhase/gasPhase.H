@@ -166,6 +166,11 @@ class gasPhase
         //- Locate the satellite points of the particles that moved
         void mapParticles(const dem::System& system);
 
+        //- The maps of the particles still present moved in place when
+        //  none was reordered (removals and appended particles only);
+        //  false, and nothing changed, otherwise
+        bool keepOrder(const dem::System& system);
+
         //- eps from the particles located by mapParticles (bounded to
         //- [minVoidFraction, 1])
         void updateVoidFraction(const dem::System& system);

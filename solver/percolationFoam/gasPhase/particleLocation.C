@@ -12,6 +12,63 @@
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+bool Foam::gasPhase::keepOrder(const dem::System& system)
+{
+    // Whether the mapped particles still present are, in their order, the
+    // first ones of the system's (particles removed, others appended, none
+    // reordered); if so, their maps moved to their new indices in place
+    // and the appended ones left to be located
+    const dem::Particles& p = system.particles();
+    const std::size_t n = p.size();
+    const std::size_t old = mappedId_.size();
+    std::size_t i = 0;
+    for (std::size_t k = 0; k < old; ++k)
+    {
+        if (i < n && mappedId_[k] == p.id[i])
+        {
+            ++i;
+        }
+        else if (system.indexOfId(mappedId_[k]) >= 0)
+        {
+            return false; // present elsewhere: reordered
+        }
+    }
+    const std::size_t nPts = points_.size();
+    i = 0;
+    for (std::size_t k = 0; k < old; ++k)
+    {
+        if (i < n && mappedId_[k] == p.id[i])
+        {
+            if (k != i)
+            {
+                mappedId_[i] = mappedId_[k];
+                mappedX_[i] = mappedX_[k];
+                mappedR_[i] = mappedR_[k];
+                std::copy_n(pointCell_.begin() + k*nPts, nPts, pointCell_.begin() + i*nPts);
+                std::copy_n(particleCell_.begin() + k*nPts, nPts, particleCell_.begin() + i*nPts);
+                std::copy_n(particleWeight_.begin() + k*nPts, nPts, particleWeight_.begin() + i*nPts);
+                nParticleCells_[i] = nParticleCells_[k];
+            }
+            ++i;
+        }
+    }
+    // the rest: not located yet (id -2 matches none)
+    mappedId_.resize(i);
+    mappedId_.resize(n, -2);
+    mappedX_.resize(n, dem::Vec3::Zero());
+    mappedR_.resize(n, 0);
+    pointCell_.resize(i*nPts);
+    pointCell_.resize(n*nPts, -1);
+    particleCell_.resize(i*nPts);
+    particleCell_.resize(n*nPts, -1);
+    particleWeight_.resize(i*nPts);
+    particleWeight_.resize(n*nPts, 0);
+    nParticleCells_.resize(i);
+    nParticleCells_.resize(n, 0);
+    return true;
+}
+
+
 void Foam::gasPhase::mapParticles(const dem::System& system)
 {
     const dem::Particles& p = system.particles();
@@ -19,6 +76,14 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
     const std::size_t nPts = points_.size();
     if (mappedId_.size() != n || mappedId_ != p.id)
     {
+        if (keepOrder(system))
+        {
+            // fed particles at the end, exited ones gone, the rest in
+            // their order: the maps moved up in place (a furnace-sector
+            // bed fed every gas step has 10^5 particles of 125 points)
+        }
+        else
+        {
         // Particles left (exit plane), were added, or demLib reordered them
         // (spatial sorting at a neighbour rebuild): the points of those
         // still present move to their new places (demLib's view from id to
@@ -69,6 +134,7 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
         particleCell_.swap(pCells);
         particleWeight_.swap(pWeights);
         nParticleCells_.swap(nPCells);
+        }
     }
 
     // The cell of a point that moved: most often still the cell it was in

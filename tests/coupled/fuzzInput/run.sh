@@ -3,7 +3,8 @@
 # Coupled test fuzzed_input_ends_in_a_named_error_or_a_correct_run
 #
 # Mutates constant/demProperties and constant/particles of the small cases
-# (cases/dropOnPlane, tests/coupled/*/case, the small percolation case of
+# (cases/dropOnPlane, tests/coupled/*/case (feedHoldUp: the feed and hold-up
+# keywords), the small percolation case of
 # support.sh) many times, deterministically (FUZZ_SEED, default 1): deleted
 # keywords, wrong types, values outside their documented range, nan/inf and
 # numbers beyond a double, huge counts and ids, binary junk, truncated files,
@@ -38,7 +39,7 @@ unset FOAM_ABORT
 
 # The base cases, each with its mesh; run: also run for two outer steps
 copyCase "$top/cases/dropOnPlane" "$runDir/cases/dropOnPlane" > /dev/null || exit 1
-for c in settlingSphere fixedBedErgun gasOffMatchesDem; do
+for c in settlingSphere fixedBedErgun gasOffMatchesDem feedHoldUp; do
     copyCase "$here/../$c/case" "$runDir/cases/$c" > /dev/null || exit 1
 done
 smallPercolationCase "$top" "$runDir/cases/smallPercolation"
@@ -52,6 +53,7 @@ python3 "$here/fuzz.py" --work "$runDir/work" --seed "${FUZZ_SEED:-1}" \
             settlingSphere="$runDir/cases/settlingSphere:run" \
             gasOffMatchesDem="$runDir/cases/gasOffMatchesDem" \
             fixedBedErgun="$runDir/cases/fixedBedErgun" \
+            feedHoldUp="$runDir/cases/feedHoldUp" \
             smallPercolation="$runDir/cases/smallPercolation" ||
     fail "fuzzed input: see the FAIL lines above"
 echo "PASS"
