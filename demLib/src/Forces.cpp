@@ -70,6 +70,10 @@ detail::Evaluation System::prepareEvaluation(double kickHalf, bool advanceHistor
     {
         refreshMobileIndex(); // particles added or removed since (a safety net: they rebuild first)
     }
+    if (!e.direct)
+    {
+        L.ensureTransposed(); // the gather of the sums
+    }
     if (wallWork_.size() < std::size_t(nThreads_))
     {
         wallWork_.resize(std::size_t(nThreads_));

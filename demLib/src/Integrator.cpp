@@ -40,9 +40,14 @@ void System::stepTests(DriftFlags& flags) const
     const std::size_t n = p_.size();
     int bad = flags.bad;
     int leaving = flags.leaving;
+    // over the mobile particles (their index list, or every particle)
+    const bool listed = mobileOf_ == n;
+    const std::size_t count = listed ? mobile_.size() : n;
+    const std::size_t* const mobile = mobile_.data();
 #pragma omp parallel for num_threads(nThreads_) schedule(static) reduction(|| : bad, leaving)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < count; ++k)
     {
+        const std::size_t i = listed ? mobile[k] : k;
         if (!frozen_[i])
         {
             kd.exact(i, p_.x[i], p_.v[i], p_.omega[i], bad, leaving);

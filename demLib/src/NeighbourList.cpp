@@ -32,6 +32,8 @@ void NeighbourList::clear()
     torqueJ.clear();
     tEntry.clear();
     touching.clear();
+    rows.clear();
+    transposedValid_ = true;
 }
 
 std::size_t NeighbourList::find(const std::vector<std::size_t>& start, const std::vector<int>& nbr, int i, int j)
@@ -51,21 +53,30 @@ std::size_t NeighbourList::find(const std::vector<std::size_t>& start, const std
 }
 
 void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>& r, const std::vector<char>& frozen,
-    double skin, int threads, std::uint64_t generation)
+    const std::vector<std::size_t>& moving, double skin, int threads, std::uint64_t generation)
 {
     const std::size_t n = x.size();
+    std::vector<int>& level = level_;
+    // The frozen members of each size class are kept with the classes
+    // while the particle set and its order are: a build then passes over
+    // the moving particles only (a frozen packing is classed, counted and
+    // searched once).
+    const bool stillKept = stillValid_ && levelGeneration_ == generation && level.size() == n;
 
     // Size classes: level l holds radii in (rMax/2^(l+1), rMax/2^l].
-    double rMaxAll = 0;
-    for (std::size_t i = 0; i < n; ++i)
+    double rMaxAll = levelRMax_;
+    if (!stillKept)
     {
-        rMaxAll = std::max(rMaxAll, r[i]);
+        rMaxAll = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            rMaxAll = std::max(rMaxAll, r[i]);
+        }
     }
     // The size classes of the particles are kept while the particle set
     // and the largest radius are (they follow the permutations and
     // removals, permute and renumber): a frozen packing is not classed
     // again at every build.
-    std::vector<int>& level = level_;
     const bool levelsKept = levelGeneration_ == generation && levelRMax_ == rMaxAll && level.size() == n;
     if (!levelsKept)
     {
@@ -76,16 +87,34 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
         }
         levelGeneration_ = generation;
         levelRMax_ = rMaxAll;
+        stillValid_ = false;
+    }
+    still_.resize(maxLevels);
+    if (!stillValid_)
+    {
+        for (auto& s : still_)
+        {
+            s.clear();
+        }
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            // a ghost of a mobile particle of a decomposed run (2) moves
+            if ((frozen[i] & 1) != 0)
+            {
+                still_[std::size_t(level[i])].push_back(int(i));
+            }
+        }
+        stillValid_ = true;
     }
     std::size_t memberCount[maxLevels] = {};
     std::size_t mobileCount[maxLevels] = {};
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i : moving)
     {
-        const int l = level[i];
-        ++memberCount[l];
-        // a ghost of a mobile particle of a decomposed run (2) moves: its
-        // level's cells are made at every build
-        mobileCount[l] += (frozen[i] == 0 || frozen[i] == 2) ? 1 : 0;
+        ++mobileCount[level[i]];
+    }
+    for (int l = 0; l < maxLevels; ++l)
+    {
+        memberCount[l] = still_[std::size_t(l)].size() + mobileCount[l];
     }
     grids_.resize(maxLevels);
     LevelGrid* grids = grids_.data();
@@ -107,16 +136,28 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
             g.memberKeys.clear();
             continue;
         }
+        // its frozen members, then its moving ones (the cells sort them)
         Vec3 boxLo = Vec3::Zero();
         Vec3 boxHi = Vec3::Zero();
-        for (std::size_t i = 0; i < n; ++i)
+        const auto add = [&](std::size_t i)
         {
-            if (level[i] == l)
+            boxLo = g.members.empty() ? x[i] : Vec3(boxLo.cwiseMin(x[i]));
+            boxHi = g.members.empty() ? x[i] : Vec3(boxHi.cwiseMax(x[i]));
+            g.members.push_back(int(i));
+            g.rMax = std::max(g.rMax, r[i]);
+        };
+        for (int i : still_[std::size_t(l)])
+        {
+            add(std::size_t(i));
+        }
+        if (mobileCount[l] > 0)
+        {
+            for (std::size_t i : moving)
             {
-                boxLo = g.members.empty() ? x[i] : Vec3(boxLo.cwiseMin(x[i]));
-                boxHi = g.members.empty() ? x[i] : Vec3(boxHi.cwiseMax(x[i]));
-                g.members.push_back(int(i));
-                g.rMax = std::max(g.rMax, r[i]);
+                if (level[i] == l)
+                {
+                    add(i);
+                }
             }
         }
         // Cells as wide as the largest cut-off of the class; twice that for
@@ -160,20 +201,29 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
         f.clear();
     }
     mine_.resize(std::size_t(nThreads));
+    // The particles searched: the moving ones, and every particle when a
+    // frozen one has moving ones in its class or a coarser one (a particle
+    // searches its class and the coarser ones; a frozen particle needs
+    // moving partners).
+    bool coarserMobile[maxLevels] = {};
+    bool frozenSearch = false;
+    for (int l = 0, any = 0; l < maxLevels; ++l)
+    {
+        any |= mobileCount[l] > 0 ? 1 : 0;
+        coarserMobile[l] = any != 0;
+        frozenSearch = frozenSearch || (coarserMobile[l] && !still_[std::size_t(l)].empty());
+    }
+    const std::size_t searched = frozenSearch ? n : moving.size();
+    const std::size_t* const movingIndex = moving.data();
     // With more threads, the ranges of i cut at equal shares of the work: a
     // frozen particle whose coarser classes hold no mobile one has nothing
     // to search, a mobile one the cells of its classes (the fines of a
     // frozen bed, at the end of the arrays, would otherwise all fall to
     // the last thread)
     std::vector<std::size_t>& work = workPrefix_;
-    if (nThreads > 1)
+    work.clear();
+    if (nThreads > 1 && frozenSearch)
     {
-        bool coarserMobile[maxLevels] = {};
-        for (int l = 0, any = 0; l < maxLevels; ++l)
-        {
-            any |= mobileCount[l] > 0 ? 1 : 0;
-            coarserMobile[l] = any != 0;
-        }
         work.resize(n + 1);
         work[0] = 0;
         for (std::size_t i = 0; i < n; ++i)
@@ -185,8 +235,8 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
     {
         const int t = omp_get_thread_num();
         const int nt = omp_get_num_threads();
-        std::size_t i0 = n * std::size_t(t) / std::size_t(nt);
-        std::size_t i1 = n * std::size_t(t + 1) / std::size_t(nt);
+        std::size_t p0 = searched * std::size_t(t) / std::size_t(nt);
+        std::size_t p1 = searched * std::size_t(t + 1) / std::size_t(nt);
         if (nt > 1 && work.size() == n + 1)
         {
             const auto at = [&](int q)
@@ -194,13 +244,14 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
                 const std::size_t target = work[n] * std::size_t(q) / std::size_t(nt);
                 return std::size_t(std::lower_bound(work.begin(), work.end(), target) - work.begin());
             };
-            i0 = t == 0 ? 0 : std::min(n, at(t));
-            i1 = t + 1 == nt ? n : std::min(n, at(t + 1));
+            p0 = t == 0 ? 0 : std::min(n, at(t));
+            p1 = t + 1 == nt ? n : std::min(n, at(t + 1));
         }
         auto& out = found[t];
         std::vector<int>& mine = mine_[std::size_t(t)];
-        for (std::size_t i = i0; i < i1; ++i)
+        for (std::size_t p = p0; p < p1; ++p)
         {
+            const std::size_t i = frozenSearch ? p : movingIndex[p];
             mine.clear();
             const Vec3 xi = x[i];
             const double ri = r[i];
@@ -274,25 +325,36 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
     {
         total += f.size();
     }
-    start.assign(n + 1, 0);
+    start.resize(n + 1);
     detail::reserveFor(nbr, total);
     detail::reserveFor(hist, total);
     nbr.resize(total);
     hist.resize(total);
+    if (rows.capacity() < n)
     {
+        rows.reserve(n);
+    }
+    rows.clear();
+    {
+        // the start of each row written once: the rows up to one with
+        // entries (those before it empty) begin where it does
         std::size_t k = 0;
+        std::size_t next = 0;
         for (const auto& f : found)
         {
             for (const auto& pr : f)
             {
-                ++start[pr.first + 1];
+                const std::size_t i = std::size_t(pr.first);
+                if (i >= next)
+                {
+                    std::fill(start.begin() + std::ptrdiff_t(next), start.begin() + std::ptrdiff_t(i + 1), k);
+                    next = i + 1;
+                    rows.push_back(i);
+                }
                 nbr[k++] = pr.second;
             }
         }
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        start[i + 1] += start[i];
+        std::fill(start.begin() + std::ptrdiff_t(next), start.end(), k);
     }
 
     // Look the pairs up in the old list.
@@ -300,16 +362,30 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
     const std::vector<int>& oldNbr = prevNbr_;
     const std::vector<ContactHistory>& oldHist = prevHist_;
     const bool haveOld = oldStart.size() >= 2;
-#pragma omp parallel for num_threads(nThreads) schedule(dynamic, 512)
-    for (std::size_t i = 0; i < n; ++i)
+    const std::size_t nRows = rows.size();
+#pragma omp parallel for num_threads(nThreads) schedule(dynamic, 128)
+    for (std::size_t q = 0; q < nRows; ++q)
     {
+        const std::size_t i = rows[q];
+        // the old row of i walked along the new one (both ascending)
+        std::size_t o0 = 0;
+        std::size_t o1 = 0;
+        if (haveOld && i + 1 < oldStart.size())
+        {
+            o0 = oldStart[i];
+            o1 = oldStart[i + 1];
+        }
         for (std::size_t k = start[i]; k < start[i + 1]; ++k)
         {
             ContactHistory h;
             if (haveOld)
             {
                 const int j = nbr[k];
-                std::size_t o = find(oldStart, oldNbr, int(i), j);
+                while (o0 < o1 && oldNbr[o0] < j)
+                {
+                    ++o0;
+                }
+                std::size_t o = (o0 < o1 && oldNbr[o0] == j) ? o0 : npos;
                 if (o == npos)
                 {
                     o = find(oldStart, oldNbr, j, int(i));
@@ -337,8 +413,20 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
     torqueI.assign(total, Vec3::Zero());
     torqueJ.assign(total, Vec3::Zero());
     touching.assign(total, 1);
-    buildTransposed();
+    transposedValid_ = false;
     reserveSpare();
+}
+
+void NeighbourList::findRows()
+{
+    rows.clear();
+    for (std::size_t i = 0; i + 1 < start.size(); ++i)
+    {
+        if (start[i] != start[i + 1])
+        {
+            rows.push_back(i);
+        }
+    }
 }
 
 void NeighbourList::reserveSpare()
@@ -382,6 +470,7 @@ void NeighbourList::buildTransposed()
     {
         tSplit[j] += tStart[j];
     }
+    transposedValid_ = true;
 }
 
 void NeighbourList::renumber(const std::vector<long>& newIndex, std::size_t newSize)
@@ -402,6 +491,7 @@ void NeighbourList::renumber(const std::vector<long>& newIndex, std::size_t newS
             g.members.clear();
         }
     }
+    stillValid_ = false;
     // the size classes of the particles that stay
     if (level_.size() == newIndex.size())
     {
@@ -457,13 +547,16 @@ void NeighbourList::renumber(const std::vector<long>& newIndex, std::size_t newS
     torqueI.assign(nbr.size(), Vec3::Zero());
     torqueJ.assign(nbr.size(), Vec3::Zero());
     touching.assign(nbr.size(), 1);
-    buildTransposed();
+    findRows();
+    transposedValid_ = false;
 }
 
 void NeighbourList::permute(const std::vector<long>& newIndex)
 {
     // the cells keep their members (a frozen level stays valid), the
-    // particles their size classes
+    // particles their size classes (the frozen ones of each class are
+    // listed again at the next build, in the new order)
+    stillValid_ = false;
     for (auto& g : grids_)
     {
         for (int& m : g.members)
@@ -540,6 +633,8 @@ void NeighbourList::permute(const std::vector<long>& newIndex)
     start.swap(s);
     nbr.swap(nb);
     hist.swap(h);
+    findRows();
+    transposedValid_ = false;
 }
 
 std::size_t NeighbourList::memoryBytes() const
@@ -552,7 +647,11 @@ std::size_t NeighbourList::memoryBytes() const
         + prevStart_.capacity() * sizeof(std::size_t) + prevNbr_.capacity() * sizeof(int)
         + prevHist_.capacity() * sizeof(ContactHistory) + kv_.capacity() * sizeof(kv_[0])
         + (level_.capacity() + levelScratch_.capacity()) * sizeof(int) + workPrefix_.capacity() * sizeof(std::size_t)
-        + batches.capacity() * sizeof(detail::ContactBatch);
+        + batches.capacity() * sizeof(detail::ContactBatch) + rows.capacity() * sizeof(std::size_t);
+    for (const auto& s : still_)
+    {
+        bytes += s.capacity() * sizeof(int);
+    }
     for (const auto& f : found_)
     {
         bytes += f.capacity() * sizeof(f[0]);

@@ -217,9 +217,10 @@ class NeighbourList
 public:
     /// Build the pairs (i, j) whose surfaces are closer than skin, from
     /// positions x and radii r; pairs of two frozen particles are left out.
+    /// moving: the particles that move (frozen flag 0 or 2), ascending.
     /// History of pairs already in the list is kept.
-    void build(const std::vector<Vec3>& x, const std::vector<double>& r, const std::vector<char>& frozen, double skin,
-        int threads, std::uint64_t generation);
+    void build(const std::vector<Vec3>& x, const std::vector<double>& r, const std::vector<char>& frozen,
+        const std::vector<std::size_t>& moving, double skin, int threads, std::uint64_t generation);
 
     /// Renumber particles after removals: newIndex[old] (-1: removed).
     void renumber(const std::vector<long>& newIndex, std::size_t newSize);
@@ -237,6 +238,7 @@ public:
         clear();
         grids_.clear();
         levelGeneration_ = ~std::uint64_t(0);
+        stillValid_ = false;
     }
 
     /// After start, nbr and hist were restored from a checkpoint.
@@ -246,8 +248,20 @@ public:
         torqueI.assign(nbr.size(), Vec3::Zero());
         torqueJ.assign(nbr.size(), Vec3::Zero());
         touching.assign(nbr.size(), 1);
-        buildTransposed();
+        findRows();
+        transposedValid_ = false;
         reserveSpare();
+    }
+
+    /// The transposed entries (tStart, tPos, tSplit, tEntry) of the list,
+    /// made when first needed after a change of the list: by the gather of
+    /// the sums with more threads and the frozen particles' output forces.
+    void ensureTransposed()
+    {
+        if (!transposedValid_)
+        {
+            buildTransposed();
+        }
     }
 
     std::size_t size() const { return nbr.size(); }
@@ -255,6 +269,8 @@ public:
 
     /// Entries of particle i: [start[i], start[i+1]); partner nbr[k].
     std::vector<std::size_t> start;
+    /// The particles whose rows have entries, ascending.
+    std::vector<std::size_t> rows;
     std::vector<int> nbr;
     std::vector<ContactHistory> hist;
     /// Transposed order: the entries k with nbr[k] == j are at positions
@@ -281,6 +297,8 @@ private:
     /// Find partner j among the entries of i of a list; returns index or npos.
     static std::size_t find(const std::vector<std::size_t>& start, const std::vector<int>& nbr, int i, int j);
     void buildTransposed();
+    /// rows from start.
+    void findRows();
     /// Capacity in the spare buffers for a list of the current size.
     void reserveSpare();
 
@@ -298,6 +316,12 @@ private:
     std::vector<std::size_t> workPrefix_;               ///< the search's work up to each particle (threads' ranges)
     std::uint64_t levelGeneration_ = ~std::uint64_t(0); ///< the particle set level_ was made for
     double levelRMax_ = 0;                              ///< and its largest radius
+    /// per size class: its frozen members (frozen flag 1 or 3), ascending,
+    /// for the particle set and the order of level_ (a permutation or a
+    /// removal makes them again)
+    std::vector<std::vector<int>> still_;
+    bool stillValid_ = false;
+    bool transposedValid_ = false; ///< tStart, tPos, tSplit, tEntry those of the list
 };
 
 } // namespace dem

@@ -382,11 +382,12 @@ void System::gatherPairForces(std::size_t i, Vec3& f, Vec3& t) const
 
 void System::refreshFrozenContactForces()
 {
-    const NeighbourList& L = *list_;
+    NeighbourList& L = *list_;
     if (L.particles() != p_.size() || frozenForcesGathered_)
     {
         return;
     }
+    L.ensureTransposed();
 #pragma omp parallel for num_threads(nThreads_) schedule(static)
     for (std::size_t i = 0; i < p_.size(); ++i)
     {

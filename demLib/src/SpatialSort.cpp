@@ -33,35 +33,65 @@ void System::sortParticles()
 {
     const std::size_t n = p_.size();
     // cells of the largest diameter plus the skin (those of the largest
-    // size class of the neighbour search), fixed in space from domainMin
-    double rMax = 0;
-    for (std::size_t i = 0; i < n; ++i)
+    // size class of the neighbour search), fixed in space from domainMin;
+    // the radii change only with the particle set
+    const bool sameSet = sortKeyLayout_ == layout_ && sortKeyGeneration_ == generation_ && frozenSortKey_.size() == n;
+    double rMax = sortRMax_;
+    if (!sameSet)
     {
-        rMax = std::max(rMax, p_.radius[i]);
+        rMax = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            rMax = std::max(rMax, p_.radius[i]);
+        }
+        sortRMax_ = rMax;
     }
     const Vec3 lo = sim_.domainMin;
     const double inv = 1.0 / (2 * rMax + skin_);
-    auto& keys = sortKeys_;
-    keys.resize(n);
     // the keys of frozen particles (which do not move) are those of the
-    // last build while the particles keep their places
+    // last build while the particles keep their places, and so are the
+    // descents between two of them: the test then passes over the moving
+    // particles only
     auto& cached = frozenSortKey_;
-    const bool keep =
-        sortKeyLayout_ == layout_ && sortKeyGeneration_ == generation_ && sortKeyInv_ == inv && cached.size() == n;
+    const bool keep = sameSet && sortKeyInv_ == inv;
     cached.resize(n);
     const char* const frozen = frozen_.data(); // 1 frozen, 3 the ghost of a frozen particle
     const Vec3* const x = p_.x.data();
-    std::size_t descents = 0;
-    for (std::size_t i = 0; i < n; ++i)
+    const auto keyOf = [&](std::size_t i)
     {
-        if (!(keep && (frozen[i] & 1) != 0))
+        const Vec3 c = (x[i] - lo) * inv;
+        const auto cell = [](double u) { return std::uint64_t(std::clamp(u, 0.0, double(0x1fffff))); };
+        return spreadBits3(cell(c.x())) | (spreadBits3(cell(c.y())) << 1) | (spreadBits3(cell(c.z())) << 2);
+    };
+    std::size_t descents = 0;
+    if (keep)
+    {
+        const std::vector<std::size_t>& moving = movingIndex();
+        const std::size_t nm = moving.size();
+        for (std::size_t q = 0; q < nm; ++q)
         {
-            const Vec3 c = (x[i] - lo) * inv;
-            const auto cell = [](double u) { return std::uint64_t(std::clamp(u, 0.0, double(0x1fffff))); };
-            cached[i] = spreadBits3(cell(c.x())) | (spreadBits3(cell(c.y())) << 1) | (spreadBits3(cell(c.z())) << 2);
+            cached[moving[q]] = keyOf(moving[q]);
         }
-        keys[i] = {cached[i], std::uint32_t(i)};
-        descents += (i > 0 && keys[i].first < keys[i - 1].first) ? 1 : 0;
+        // each pair of neighbours in the arrays with a moving particle once
+        descents = frozenDescents_;
+        for (std::size_t q = 0; q < nm; ++q)
+        {
+            const std::size_t i = moving[q];
+            descents += (i > 0 && cached[i] < cached[i - 1]) ? 1 : 0;
+            const bool nextMoving = q + 1 < nm && moving[q + 1] == i + 1;
+            descents += (i + 1 < n && !nextMoving && cached[i + 1] < cached[i]) ? 1 : 0;
+        }
+    }
+    else
+    {
+        frozenDescents_ = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            cached[i] = keyOf(i);
+            const std::size_t d = (i > 0 && cached[i] < cached[i - 1]) ? 1 : 0;
+            descents += d;
+            frozenDescents_ += (i > 0 && (frozen[i] & 1) != 0 && (frozen[i - 1] & 1) != 0) ? d : 0;
+        }
     }
     sortKeyLayout_ = layout_;
     sortKeyGeneration_ = generation_;
@@ -73,6 +103,12 @@ void System::sortParticles()
     if (8 * descents <= n)
     {
         return;
+    }
+    auto& keys = sortKeys_;
+    keys.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        keys[i] = {cached[i], std::uint32_t(i)};
     }
     std::sort(keys.begin(), keys.end());
     std::vector<long>& newIndex = newIndexScratch_;

@@ -147,7 +147,7 @@ void System::rebuildNeighbours()
     {
         sortParticles();
     }
-    list_->build(p_.x, p_.radius, frozen_, skin_, nThreads_, generation_);
+    list_->build(p_.x, p_.radius, frozen_, movingIndex(), skin_, nThreads_, generation_);
     xAtBuild_ = p_.x;
     refreshMobileIndex();
     updateWallNear(true);
@@ -155,11 +155,31 @@ void System::rebuildNeighbours()
     stats_.neighbourPairs = list_->size();
 }
 
+const std::vector<std::size_t>& System::movingIndex()
+{
+    const std::size_t n = p_.size();
+    if (movingGeneration_ != generation_ || movingLayout_ != layout_ || movingOf_ != n)
+    {
+        moving_.clear();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if ((frozen_[i] & 1) == 0)
+            {
+                moving_.push_back(i);
+            }
+        }
+        movingGeneration_ = generation_;
+        movingLayout_ = layout_;
+        movingOf_ = n;
+    }
+    return moving_;
+}
+
 void System::refreshMobileIndex()
 {
     mobile_.clear();
     mobileOf_ = p_.size();
-    for (std::size_t i = 0; i < p_.size(); ++i)
+    for (std::size_t i : movingIndex())
     {
         if (!frozen_[i])
         {
@@ -171,13 +191,7 @@ void System::refreshMobileIndex()
     const NeighbourList& L = *list_;
     if (L.start.size() == p_.size() + 1)
     {
-        for (std::size_t i = 0; i < p_.size(); ++i)
-        {
-            if (L.start[i] != L.start[i + 1])
-            {
-                pairRows_.push_back(i);
-            }
-        }
+        pairRows_.assign(L.rows.begin(), L.rows.end());
     }
     makeThreadShares();
 }
@@ -199,11 +213,11 @@ void System::makeThreadShares()
     // evens out the threads better than these estimates (measured on the
     // mobile beds), with fewer it cannot, and only moves the rows, with the
     // state of their particles, between the cores from step to step.
-    if (nt <= 1 || L.start.size() != n + 1 || L.tStart.size() != n + 1
-        || pairRows_.size() > 2 * pairChunk * std::size_t(nt))
+    if (nt <= 1 || L.start.size() != n + 1 || pairRows_.size() > 2 * pairChunk * std::size_t(nt))
     {
         return;
     }
+    list_->ensureTransposed();
     const bool all = nm == n;
     std::vector<std::size_t>& w = shareWork_;
     w.assign(nm + 1, 0);
@@ -246,9 +260,13 @@ void System::updateWallNear(bool clearFar)
     // a frozen particle (1) or the ghost of one (3): the odd flags
     const char* const fz = frozen_.data();
     const auto keep = [fz, frozenKept](std::size_t i) { return frozenKept && (fz[i] & 1) != 0; };
+    // with them kept, the loops run over the moving particles only
+    const std::size_t* const moving = frozenKept ? movingIndex().data() : nullptr;
+    const std::size_t count = frozenKept ? movingIndex().size() : n;
     wallNear_.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t q = 0; q < count; ++q)
     {
+        const std::size_t i = moving != nullptr ? moving[q] : q;
         if (keep(i))
         {
             continue;
@@ -285,8 +303,9 @@ void System::updateWallNear(bool clearFar)
     const Vec3 lo = sim_.domainMin;
     const Vec3 hi = sim_.domainMax;
     const double margin = skin_ + 1e-9 * (hi - lo).norm();
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t q = 0; q < count; ++q)
     {
+        const std::size_t i = moving != nullptr ? moving[q] : q;
         if (keep(i))
         {
             continue;
@@ -351,6 +370,7 @@ std::size_t System::memoryBytes() const
     add(idIndex_);
     add(shareBounds_);
     add(shareWork_);
+    add(moving_);
     add(idSorted_);
     add(sortVec_);
     add(sortDouble_);

@@ -323,6 +323,8 @@ private:
     void sortParticles();
     void compactRemoved();
     void refreshMobileIndex();
+    /// moving_, made again if the particle set or its order changed.
+    const std::vector<std::size_t>& movingIndex();
     /// Thread t of nt: its share [k0, k1) of the mobile particles (mobile_
     /// positions), the same in the wall, pair and closing passes so that a
     /// particle's data stay with one thread through a step.
@@ -436,6 +438,13 @@ private:
     /// (the pair pass runs over these; set with mobile_)
     std::vector<std::size_t> pairRows_;
     std::size_t pairRowsOf_ = 0;
+    /// the indices of the particles that move (frozen flag 0, or 2: the
+    /// ghost of a mobile particle), ascending, for the particle set and the
+    /// order of movingGeneration_, movingLayout_ (movingIndex())
+    std::vector<std::size_t> moving_;
+    std::uint64_t movingGeneration_ = ~std::uint64_t(0);
+    std::uint64_t movingLayout_ = ~std::uint64_t(0);
+    std::size_t movingOf_ = 0;
     std::vector<char> wallOnScratch_;
     std::vector<long> newIndexScratch_; ///< compactRemoved, sortParticles
     // sortParticles: keys and the gather buffers of each array type
@@ -444,6 +453,8 @@ private:
     std::uint64_t sortKeyLayout_ = ~std::uint64_t(0);     ///< the layout_ they were made for
     std::uint64_t sortKeyGeneration_ = ~std::uint64_t(0); ///< and generation_
     double sortKeyInv_ = 0;                               ///< and the inverse cell size
+    double sortRMax_ = 0;                                 ///< and the largest radius
+    std::size_t frozenDescents_ = 0; ///< the descents of the keys between two frozen particles
     std::vector<Vec3> sortVec_;
     std::vector<double> sortDouble_;
     std::vector<int> sortInt_;
