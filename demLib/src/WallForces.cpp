@@ -10,6 +10,7 @@
 #include "StepParts.hpp"
 #include "WallGeometry.hpp"
 
+#include <algorithm>
 #include <omp.h>
 
 namespace dem
@@ -222,6 +223,9 @@ struct ClosingPass
     double kickHalf;
     bool record;
     bool drift;
+    /// no group with a body force or a weight fraction: their terms left
+    /// out (adding a zero to a sum that started from +0 changes no bit)
+    bool weightOnly;
 
     [[gnu::always_inline]] inline void operator()(
         std::size_t i, Vec3 f, const Vec3& t, int& bad, int& need, int& leaving) const
@@ -230,9 +234,17 @@ struct ClosingPass
         {
             contactForce[i] = f;
         }
-        const GroupParams& grp = groups[std::size_t(group[i])];
         const double mi = mass[i];
-        const Vec3 fTotal = f + mi * gravity + grp.bodyForce - grp.weightFraction * mi * gravity + externalForce[i];
+        Vec3 fTotal;
+        if (weightOnly)
+        {
+            fTotal = f + mi * gravity + externalForce[i];
+        }
+        else
+        {
+            const GroupParams& grp = groups[std::size_t(group[i])];
+            fTotal = f + mi * gravity + grp.bodyForce - grp.weightFraction * mi * gravity + externalForce[i];
+        }
         force[i] = fTotal;
         torque[i] = t;
         // second half kick of velocity Verlet (0 when only forces are wanted)
@@ -302,9 +314,11 @@ void System::closingPass(const detail::Evaluation& e, bool drift, detail::Thread
     Vec3* const forceSum = accForce_.data();
     Vec3* const torqueSum = accTorque_.data();
     const bool direct = e.direct;
+    const bool weightOnly = std::all_of(groups_.begin(), groups_.end(),
+        [](const GroupParams& g) { return g.bodyForce == Vec3::Zero() && g.weightFraction == 0; });
     const ClosingPass closingTemplate{kickDrift(), p_.force.data(), p_.torque.data(), p_.contactForce.data(), p_.x.data(),
         p_.v.data(), p_.omega.data(), p_.externalForce.data(), p_.mass.data(), p_.invMass.data(), p_.invInertia.data(),
-        p_.group.data(), groups_, sim_.gravity, e.kickHalf, e.record, drift};
+        p_.group.data(), groups_, sim_.gravity, e.kickHalf, e.record, drift, weightOnly};
     const std::size_t nm = mobile_.size();
     const std::size_t* const mobile = nm == p_.size() ? nullptr : mobile_.data();
     const detail::WallWork& work = wallWork_[std::size_t(omp_get_thread_num())];
