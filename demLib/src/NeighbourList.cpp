@@ -273,37 +273,27 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
                 std::int64_t lx, ly, lz, hx, hy, hz;
                 g.cell(xi - Vec3::Constant(reach), lx, ly, lz);
                 g.cell(xi + Vec3::Constant(reach), hx, hy, hz);
-                for (std::int64_t cx = lx; cx <= hx; ++cx)
-                {
-                    for (std::int64_t cy = ly; cy <= hy; ++cy)
+                const bool sameClass = b == li;
+                const bool frozenI = frozen[i] != 0;
+                const int self = int(i);
+                const int* const members = g.members.data();
+                g.forCells(lx, ly, lz, hx, hy, hz,
+                    [&](std::uint32_t mb, std::uint32_t me)
                     {
-                        for (std::int64_t cz = lz; cz <= hz; ++cz)
+                        for (std::uint32_t m = mb; m < me; ++m)
                         {
-                            std::uint32_t mb, me;
-                            if (!g.lookup(cx, cy, cz, mb, me))
+                            const int j = members[m];
+                            if ((sameClass && j <= self) || (frozenI && frozen[j]))
                             {
                                 continue;
                             }
-                            for (std::uint32_t m = mb; m < me; ++m)
+                            const double cut = ri + r[j] + skin;
+                            if ((x[j] - xi).squaredNorm() < cut * cut)
                             {
-                                const int j = g.members[m];
-                                if (b == li && j <= int(i))
-                                {
-                                    continue;
-                                }
-                                if (frozen[i] && frozen[j])
-                                {
-                                    continue;
-                                }
-                                const double cut = ri + r[j] + skin;
-                                if ((x[j] - xi).squaredNorm() < cut * cut)
-                                {
-                                    mine.push_back(j);
-                                }
+                                mine.push_back(j);
                             }
                         }
-                    }
-                }
+                    });
             }
             std::sort(mine.begin(), mine.end());
             for (int j : mine)

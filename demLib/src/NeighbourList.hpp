@@ -175,37 +175,66 @@ struct LevelGrid
         return std::size_t(((cx - lo[0]) * extent[1] + (cy - lo[1])) * extent[2] + (cz - lo[2]));
     }
 
-    /// The members of cell (cx, cy, cz): [b, e); false for an empty cell.
-    bool lookup(std::int64_t cx, std::int64_t cy, std::int64_t cz, std::uint32_t& b, std::uint32_t& e) const
+    /// f(b, e) for the members [b, e) of each occupied cell of the box of
+    /// cells lx..hx, ly..hy, lz..hz, in the order of (cx, cy, cz); the
+    /// box of a dense table cut to its cells (not tested per cell), the
+    /// key of a row of cells made once.
+    template<class F>
+    void forCells(std::int64_t lx, std::int64_t ly, std::int64_t lz, std::int64_t hx, std::int64_t hy,
+        std::int64_t hz, F&& f) const
     {
         if (dense)
         {
-            if (cx < lo[0] || cy < lo[1] || cz < lo[2] || cx >= lo[0] + extent[0] || cy >= lo[1] + extent[1]
-                || cz >= lo[2] + extent[2])
+            lx = std::max(lx, lo[0]);
+            ly = std::max(ly, lo[1]);
+            lz = std::max(lz, lo[2]);
+            hx = std::min(hx, lo[0] + extent[0] - 1);
+            hy = std::min(hy, lo[1] + extent[1] - 1);
+            hz = std::min(hz, lo[2] + extent[2] - 1);
+            for (std::int64_t cx = lx; cx <= hx; ++cx)
             {
-                return false;
+                for (std::int64_t cy = ly; cy <= hy; ++cy)
+                {
+                    std::size_t slot = lz <= hz ? denseSlot(cx, cy, lz) : 0;
+                    for (std::int64_t cz = lz; cz <= hz; ++cz, ++slot)
+                    {
+                        const std::uint32_t b = tableBegin[slot];
+                        const std::uint32_t e = tableEnd[slot];
+                        if (b != e)
+                        {
+                            f(b, e);
+                        }
+                    }
+                }
             }
-            const std::size_t slot = denseSlot(cx, cy, cz);
-            b = tableBegin[slot];
-            e = tableEnd[slot];
-            return b != e;
+            return;
         }
-        const std::uint64_t key = cellKey(cx, cy, cz);
-        std::uint64_t slot = mix(key) & mask;
-        while (true)
+        for (std::int64_t cx = lx; cx <= hx; ++cx)
         {
-            const std::uint64_t k = tableKey[slot];
-            if (k == key)
+            for (std::int64_t cy = ly; cy <= hy; ++cy)
             {
-                b = tableBegin[slot];
-                e = tableEnd[slot];
-                return true;
+                // cellKey(cx, cy, cz): the row's bits, then those of cz
+                const std::uint64_t row = cellKey(cx, cy, -keyOffset);
+                for (std::int64_t cz = lz; cz <= hz; ++cz)
+                {
+                    const std::uint64_t key = row | std::uint64_t(cz + keyOffset);
+                    std::uint64_t slot = mix(key) & mask;
+                    while (true)
+                    {
+                        const std::uint64_t k = tableKey[slot];
+                        if (k == key)
+                        {
+                            f(tableBegin[slot], tableEnd[slot]);
+                            break;
+                        }
+                        if (k == ~std::uint64_t(0))
+                        {
+                            break;
+                        }
+                        slot = (slot + 1) & mask;
+                    }
+                }
             }
-            if (k == ~std::uint64_t(0))
-            {
-                return false;
-            }
-            slot = (slot + 1) & mask;
         }
     }
 };
