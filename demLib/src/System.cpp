@@ -191,6 +191,11 @@ void System::refreshMobileIndex()
     const NeighbourList& L = *list_;
     if (L.start.size() == p_.size() + 1)
     {
+        // room for every row at once (the count moves from build to build)
+        if (pairRows_.capacity() < L.rows.size())
+        {
+            pairRows_.reserve(p_.size());
+        }
         pairRows_.assign(L.rows.begin(), L.rows.end());
     }
     makeThreadShares();
