@@ -175,37 +175,66 @@ struct LevelGrid
         return std::size_t(((cx - lo[0]) * extent[1] + (cy - lo[1])) * extent[2] + (cz - lo[2]));
     }
 
-    /// The members of cell (cx, cy, cz): [b, e); false for an empty cell.
-    bool lookup(std::int64_t cx, std::int64_t cy, std::int64_t cz, std::uint32_t& b, std::uint32_t& e) const
+    /// f(b, e) for the members [b, e) of each occupied cell of the box of
+    /// cells lx..hx, ly..hy, lz..hz, in the order of (cx, cy, cz); the
+    /// box of a dense table cut to its cells (not tested per cell), the
+    /// key of a row of cells made once.
+    template<class F>
+    void forCells(std::int64_t lx, std::int64_t ly, std::int64_t lz, std::int64_t hx, std::int64_t hy,
+        std::int64_t hz, F&& f) const
     {
         if (dense)
         {
-            if (cx < lo[0] || cy < lo[1] || cz < lo[2] || cx >= lo[0] + extent[0] || cy >= lo[1] + extent[1]
-                || cz >= lo[2] + extent[2])
+            lx = std::max(lx, lo[0]);
+            ly = std::max(ly, lo[1]);
+            lz = std::max(lz, lo[2]);
+            hx = std::min(hx, lo[0] + extent[0] - 1);
+            hy = std::min(hy, lo[1] + extent[1] - 1);
+            hz = std::min(hz, lo[2] + extent[2] - 1);
+            for (std::int64_t cx = lx; cx <= hx; ++cx)
             {
-                return false;
+                for (std::int64_t cy = ly; cy <= hy; ++cy)
+                {
+                    std::size_t slot = lz <= hz ? denseSlot(cx, cy, lz) : 0;
+                    for (std::int64_t cz = lz; cz <= hz; ++cz, ++slot)
+                    {
+                        const std::uint32_t b = tableBegin[slot];
+                        const std::uint32_t e = tableEnd[slot];
+                        if (b != e)
+                        {
+                            f(b, e);
+                        }
+                    }
+                }
             }
-            const std::size_t slot = denseSlot(cx, cy, cz);
-            b = tableBegin[slot];
-            e = tableEnd[slot];
-            return b != e;
+            return;
         }
-        const std::uint64_t key = cellKey(cx, cy, cz);
-        std::uint64_t slot = mix(key) & mask;
-        while (true)
+        for (std::int64_t cx = lx; cx <= hx; ++cx)
         {
-            const std::uint64_t k = tableKey[slot];
-            if (k == key)
+            for (std::int64_t cy = ly; cy <= hy; ++cy)
             {
-                b = tableBegin[slot];
-                e = tableEnd[slot];
-                return true;
+                // cellKey(cx, cy, cz): the row's bits, then those of cz
+                const std::uint64_t row = cellKey(cx, cy, -keyOffset);
+                for (std::int64_t cz = lz; cz <= hz; ++cz)
+                {
+                    const std::uint64_t key = row | std::uint64_t(cz + keyOffset);
+                    std::uint64_t slot = mix(key) & mask;
+                    while (true)
+                    {
+                        const std::uint64_t k = tableKey[slot];
+                        if (k == key)
+                        {
+                            f(tableBegin[slot], tableEnd[slot]);
+                            break;
+                        }
+                        if (k == ~std::uint64_t(0))
+                        {
+                            break;
+                        }
+                        slot = (slot + 1) & mask;
+                    }
+                }
             }
-            if (k == ~std::uint64_t(0))
-            {
-                return false;
-            }
-            slot = (slot + 1) & mask;
         }
     }
 };
@@ -217,9 +246,10 @@ class NeighbourList
 public:
     /// Build the pairs (i, j) whose surfaces are closer than skin, from
     /// positions x and radii r; pairs of two frozen particles are left out.
+    /// moving: the particles that move (frozen flag 0 or 2), ascending.
     /// History of pairs already in the list is kept.
-    void build(const std::vector<Vec3>& x, const std::vector<double>& r, const std::vector<char>& frozen, double skin,
-        int threads, std::uint64_t generation);
+    void build(const std::vector<Vec3>& x, const std::vector<double>& r, const std::vector<char>& frozen,
+        const std::vector<std::size_t>& moving, double skin, int threads, std::uint64_t generation);
 
     /// Renumber particles after removals: newIndex[old] (-1: removed).
     void renumber(const std::vector<long>& newIndex, std::size_t newSize);
@@ -237,6 +267,7 @@ public:
         clear();
         grids_.clear();
         levelGeneration_ = ~std::uint64_t(0);
+        stillValid_ = false;
     }
 
     /// After start, nbr and hist were restored from a checkpoint.
@@ -246,8 +277,20 @@ public:
         torqueI.assign(nbr.size(), Vec3::Zero());
         torqueJ.assign(nbr.size(), Vec3::Zero());
         touching.assign(nbr.size(), 1);
-        buildTransposed();
+        findRows();
+        transposedValid_ = false;
         reserveSpare();
+    }
+
+    /// The transposed entries (tStart, tPos, tSplit, tEntry) of the list,
+    /// made when first needed after a change of the list: by the gather of
+    /// the sums with more threads and the frozen particles' output forces.
+    void ensureTransposed()
+    {
+        if (!transposedValid_)
+        {
+            buildTransposed();
+        }
     }
 
     std::size_t size() const { return nbr.size(); }
@@ -255,6 +298,8 @@ public:
 
     /// Entries of particle i: [start[i], start[i+1]); partner nbr[k].
     std::vector<std::size_t> start;
+    /// The particles whose rows have entries, ascending.
+    std::vector<std::size_t> rows;
     std::vector<int> nbr;
     std::vector<ContactHistory> hist;
     /// Transposed order: the entries k with nbr[k] == j are at positions
@@ -281,6 +326,8 @@ private:
     /// Find partner j among the entries of i of a list; returns index or npos.
     static std::size_t find(const std::vector<std::size_t>& start, const std::vector<int>& nbr, int i, int j);
     void buildTransposed();
+    /// rows from start.
+    void findRows();
     /// Capacity in the spare buffers for a list of the current size.
     void reserveSpare();
 
@@ -298,6 +345,12 @@ private:
     std::vector<std::size_t> workPrefix_;               ///< the search's work up to each particle (threads' ranges)
     std::uint64_t levelGeneration_ = ~std::uint64_t(0); ///< the particle set level_ was made for
     double levelRMax_ = 0;                              ///< and its largest radius
+    /// per size class: its frozen members (frozen flag 1 or 3), ascending,
+    /// for the particle set and the order of level_ (a permutation or a
+    /// removal makes them again)
+    std::vector<std::vector<int>> still_;
+    bool stillValid_ = false;
+    bool transposedValid_ = false; ///< tStart, tPos, tSplit, tEntry those of the list
 };
 
 } // namespace dem
