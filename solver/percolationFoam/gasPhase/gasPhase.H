@@ -130,6 +130,20 @@ class gasPhase
         std::vector<std::int64_t> mappedId_;
         std::vector<scalar> mappedR_;
 
+        //- The arrays above of the previous mapping, swapped with them when
+        //- the particles are reordered (their memory reused)
+        struct spareMaps
+        {
+            std::vector<std::int64_t> id;
+            std::vector<dem::Vec3> x;
+            std::vector<scalar> r;
+            std::vector<label> pointCell;
+            std::vector<label> particleCell;
+            std::vector<label> particleWeight;
+            std::vector<label> nParticleCells;
+        };
+        spareMaps spare_;
+
         //- Drag coefficient of each particle (kg/s) of the current step
         std::vector<scalar> beta_;
 

@@ -88,13 +88,22 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
         // (spatial sorting at a neighbour rebuild): the points of those
         // still present move to their new places (demLib's view from id to
         // index), the rest are located below
-        std::vector<std::int64_t> id(n, -2);
-        std::vector<dem::Vec3> x(n, dem::Vec3::Zero());
-        std::vector<scalar> r(n, 0);
-        std::vector<label> cells(n*nPts, -1);
-        std::vector<label> pCells(n*nPts, -1);
-        std::vector<label> pWeights(n*nPts, 0);
-        std::vector<label> nPCells(n, 0);
+        // (into the spare arrays of the last time: no fresh pages, which
+        // cost more than the copy for 10^5 particles)
+        std::vector<std::int64_t>& id = spare_.id;
+        std::vector<dem::Vec3>& x = spare_.x;
+        std::vector<scalar>& r = spare_.r;
+        std::vector<label>& cells = spare_.pointCell;
+        std::vector<label>& pCells = spare_.particleCell;
+        std::vector<label>& pWeights = spare_.particleWeight;
+        std::vector<label>& nPCells = spare_.nParticleCells;
+        id.assign(n, -2);
+        x.assign(n, dem::Vec3::Zero());
+        r.assign(n, 0);
+        cells.assign(n*nPts, -1);
+        pCells.assign(n*nPts, -1);
+        pWeights.assign(n*nPts, 0);
+        nPCells.assign(n, 0);
         for (std::size_t k = 0; k < mappedId_.size(); ++k)
         {
             const long at = system.indexOfId(mappedId_[k]);
