@@ -28,6 +28,25 @@ std::unique_ptr<dem::System> pack(int threads, dem::RollingModel rolling)
     return demTest::sievedColumnPour(sim);
 }
 
+// The same particles in the same order with the same positions, velocities
+// and spins, bit for bit.
+void expectSameBits(const dem::System& a, const dem::System& b)
+{
+    const auto& p1 = a.particles();
+    const auto& p2 = b.particles();
+    ASSERT_EQ(p1.size(), p2.size());
+    for (std::size_t i = 0; i < p1.size(); ++i)
+    {
+        ASSERT_EQ(p1.id[i], p2.id[i]);
+        for (int c = 0; c < 3; ++c)
+        {
+            ASSERT_EQ(p1.x[i][c], p2.x[i][c]) << "particle " << p1.id[i];
+            ASSERT_EQ(p1.v[i][c], p2.v[i][c]) << "particle " << p1.id[i];
+            ASSERT_EQ(p1.omega[i][c], p2.omega[i][c]) << "particle " << p1.id[i];
+        }
+    }
+}
+
 class ThreadIndependence : public ::testing::TestWithParam<std::string>
 {
 };
@@ -86,19 +105,7 @@ TEST_P(ThreadIndependence, ThreadCountChangedBetweenStepsLeavesTheTrajectoryBitF
     ASSERT_GT(one->stats().activeContacts, 100u) << "a real test needs many contacts";
     ASSERT_GT(one->exits().size(), 0u);
     ASSERT_EQ(one->exits().size(), changing->exits().size());
-    const auto& p1 = one->particles();
-    const auto& p2 = changing->particles();
-    ASSERT_EQ(p1.size(), p2.size());
-    for (std::size_t i = 0; i < p1.size(); ++i)
-    {
-        ASSERT_EQ(p1.id[i], p2.id[i]);
-        for (int c = 0; c < 3; ++c)
-        {
-            ASSERT_EQ(p1.x[i][c], p2.x[i][c]) << "particle " << p1.id[i];
-            ASSERT_EQ(p1.v[i][c], p2.v[i][c]) << "particle " << p1.id[i];
-            ASSERT_EQ(p1.omega[i][c], p2.omega[i][c]) << "particle " << p1.id[i];
-        }
-    }
+    expectSameBits(*one, *changing);
 }
 
 // simulation.threads 0: from dem::measuredThreadsFrom mobile particles on a
@@ -125,17 +132,7 @@ TEST(MeasuredThreads, TimedChoiceFollowsOneThreadBitForBit)
     EXPECT_EQ(measured->threadTuner()->stepsOn(0) + measured->threadTuner()->stepsOn(1), steps);
     EXPECT_GT(measured->threadTuner()->stepsOn(1), 0) << "the second thread was never timed";
     EXPECT_EQ(one->threadTuner(), nullptr);
-    const auto& p1 = one->particles();
-    const auto& p2 = measured->particles();
-    ASSERT_EQ(p1.size(), p2.size());
-    for (std::size_t i = 0; i < p1.size(); ++i)
-    {
-        for (int c = 0; c < 3; ++c)
-        {
-            ASSERT_EQ(p1.x[i][c], p2.x[i][c]) << "particle " << p1.id[i];
-            ASSERT_EQ(p1.v[i][c], p2.v[i][c]) << "particle " << p1.id[i];
-        }
-    }
+    expectSameBits(*one, *measured);
     auto given = pack(2, dem::RollingModel::constantTorque);
     EXPECT_EQ(given->threads(), 2);
     given->step(10);
