@@ -496,6 +496,76 @@ void DecomposedSystem::step(long n)
     local_->step(n);
 }
 
+void DecomposedSystem::insert(const System& view, std::size_t first)
+{
+    System& L = *local_;
+    const int me = comm_.rank();
+    const std::size_t n = view.p_.size();
+    if (first > n)
+    {
+        throw ParameterError("first", "index " + std::to_string(first) + " beyond the view's " + std::to_string(n)
+                                          + " particles");
+    }
+    // the step and skin a serial run takes after the insertion
+    const double dt = view.timeStep();
+    const double skin = view.skinForParticles();
+    double rMax = rMax_;
+    for (std::size_t i = first; i < n; ++i)
+    {
+        rMax = std::max(rMax, view.p_.radius[i]);
+    }
+    fullRedistribution_ = dt != L.dt_ || skin != L.skin_ || rMax != rMax_;
+    L.dt_ = dt;
+    L.skin_ = skin;
+    rMax_ = rMax;
+    // the new particles in this rank's box, after its own and ghosts
+    std::vector<char> message;
+    Writer w{message};
+    std::size_t count = 0;
+    const auto forEachView = [&](auto&& f) { view.forEachStateArray(f); };
+    for (std::size_t i = first; i < n; ++i)
+    {
+        if (division_.owner(view.p_.x[i]) == me)
+        {
+            packParticle(w, forEachView, i);
+            ++count;
+        }
+    }
+    Reader rd{message};
+    for (std::size_t c = 0; c < count; ++c)
+    {
+        L.forEachStateArray(
+            [&](auto& v)
+            {
+                using T = typename std::decay_t<decltype(v)>::value_type;
+                v.push_back(rd.get<T>());
+            });
+        L.forEachDerivedArray(
+            [&](auto& v)
+            {
+                using T = typename std::decay_t<decltype(v)>::value_type;
+                v.push_back(T());
+            });
+        L.wallNear_.back() = ~std::uint64_t(0);
+        L.guardNear_.back() = 1;
+    }
+    L.nextId_ = std::max(L.nextId_, view.nextId_);
+    std::size_t canLeave = 0;
+    for (std::size_t i = L.p_.size() - count; i < L.p_.size(); ++i)
+    {
+        canLeave += L.exitGroup_[std::size_t(L.p_.group[i])] ? 1 : 0;
+    }
+    L.exits_.reserve(L.exits_.size() + canLeave);
+    // as at a rebuild in a step: the particles where they belong, the
+    // lists, the histories of the pairs that moved; then the forces
+    redistribute();
+    L.rebuildNeighbours();
+    afterRebuild();
+    setExternalForces(view);
+    L.computeForces(0.0, false);
+    L.forcesValid_ = true;
+}
+
 void DecomposedSystem::afterDrift(detail::DriftFlags& flags, bool& anyLeaving)
 {
     System& L = *local_;
@@ -616,7 +686,8 @@ void DecomposedSystem::redistribute()
     // otherwise the own particles that stay and the ghosts of frozen ones
     // (which do not move) stay where they are, and only the particles that
     // change owner and the ghosts of mobile ones are sent.
-    const bool full = maybeRebalance();
+    const bool full = maybeRebalance() || fullRedistribution_;
+    fullRedistribution_ = false;
     System& L = *local_;
     const int nRanks = comm_.size();
     const int me = comm_.rank();
@@ -627,7 +698,9 @@ void DecomposedSystem::redistribute()
     std::vector<int> dest;
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (L.frozen_[i] < 2)
+        // a frozen particle keeps its owner and its ghosts while the
+        // division stands
+        if (L.frozen_[i] == 0 || (full && L.frozen_[i] == 1))
         {
             const int o = division_.owner(L.p_.x[i]);
             dest.push_back(o);
@@ -649,13 +722,13 @@ void DecomposedSystem::redistribute()
         {
             continue;
         }
-        if (L.frozen_[i] < 2)
+        if (L.frozen_[i] == 0)
         {
             stays[i] = dest[destStart[i]] == me ? 1 : 0;
         }
         else
         {
-            stays[i] = L.frozen_[i] == ghostOfFrozen ? 1 : 0;
+            stays[i] = L.frozen_[i] == 1 || L.frozen_[i] == ghostOfFrozen ? 1 : 0;
         }
     }
     std::vector<char> sent(n, 0);
@@ -828,33 +901,40 @@ void DecomposedSystem::afterRebuild()
     System& L = *local_;
     const int nRanks = comm_.size();
     const std::size_t n = L.p_.size();
-    std::unordered_map<std::int64_t, std::size_t> at;
-    at.reserve(2 * n);
+    // The ghosts' exchange, from the owners chosen now: each own mobile
+    // particle to the ranks within reach of it, each ghost of a mobile one
+    // from its owner, both in the order of the ids (the same choice on both
+    // sides: the same positions, boxes and reach). A frozen particle does
+    // not move: its ghosts need no refresh, and it is not looked at here
+    // (a frozen bed costs its fines).
     std::size_t ghosts = 0;
+    std::vector<std::size_t>& byId = movingById_;
+    byId.clear();
     for (std::size_t i = 0; i < n; ++i)
     {
-        at.emplace(L.p_.id[i], i);
         ghosts += L.frozen_[i] >= 2 ? 1 : 0;
+        if (L.frozen_[i] == 0 || L.frozen_[i] == ghostOfMobile)
+        {
+            byId.push_back(i);
+        }
     }
-    // The ghosts' exchange, from the owners chosen now: each own particle
-    // to the ranks within reach of it, each ghost from its owner, both in
-    // the order of the ids (the same choice on both sides: the same
-    // positions, boxes and reach).
-    std::vector<std::size_t> byId(n);
-    std::iota(byId.begin(), byId.end(), std::size_t(0));
     std::sort(byId.begin(), byId.end(), [&](std::size_t a, std::size_t b) { return L.p_.id[a] < L.p_.id[b]; });
-    sendIndex_.assign(std::size_t(nRanks), {});
-    recvIndex_.assign(std::size_t(nRanks), {});
+    for (auto& v : sendIndex_)
+    {
+        v.clear();
+    }
+    for (auto& v : recvIndex_)
+    {
+        v.clear();
+    }
+    sendIndex_.resize(std::size_t(nRanks));
+    recvIndex_.resize(std::size_t(nRanks));
     const int me = comm_.rank();
     for (std::size_t i : byId)
     {
-        // a frozen particle does not move: its ghosts need no refresh
         if (L.frozen_[i] == ghostOfMobile)
         {
             recvIndex_[std::size_t(division_.owner(L.p_.x[i]))].push_back(i);
-        }
-        if (L.frozen_[i] != 0)
-        {
             continue;
         }
         for (int q = 0; q < nRanks; ++q)
@@ -878,14 +958,14 @@ void DecomposedSystem::afterRebuild()
     NeighbourList& NL = *L.list_;
     for (const PairHistory& h : pendingHistories_)
     {
-        const auto a = at.find(h.a);
-        const auto b = at.find(h.b);
-        if (a == at.end() || b == at.end())
+        const long a = L.indexOfId(h.a);
+        const long b = L.indexOfId(h.b);
+        if (a < 0 || b < 0)
         {
             continue;
         }
         bool reversed = false;
-        const std::size_t k = findEntry(NL, a->second, b->second, reversed);
+        const std::size_t k = findEntry(NL, std::size_t(a), std::size_t(b), reversed);
         if (k != std::size_t(-1))
         {
             NL.hist[k] = reversed ? negated(h.h) : h.h;
@@ -1120,6 +1200,7 @@ void DecomposedSystem::assemble(System& s, const std::vector<std::vector<char>>&
             }
             v.swap(copy);
         });
+    s.resetDerivedArrays();
     s.dt_ = L.dt_;
     s.skin_ = L.skin_;
     s.time_ = L.time_;
@@ -1169,6 +1250,105 @@ void DecomposedSystem::gatherInto(System& view, bool histories) const
     std::vector<double> counts{double(local_->stats_.activeContacts), double(local_->stats_.wallContacts)};
     comm_.sumOver(counts);
     std::vector<double> builds{double(local_->stats_.neighbourBuilds)};
+    comm_.maxOver(builds);
+    view.stats_.activeContacts = std::size_t(counts[0]);
+    view.stats_.wallContacts = std::size_t(counts[1]);
+    view.stats_.neighbourBuilds = long(builds[0]);
+}
+
+void DecomposedSystem::gatherMobileInto(System& view) const
+{
+    const System& L = *local_;
+    packed_.clear();
+    Writer w{packed_};
+    std::uint64_t own = 0;
+    for (std::size_t i = 0; i < L.p_.size(); ++i)
+    {
+        own += L.frozen_[i] == 0 ? 1 : 0;
+    }
+    w.put(own);
+    const auto forEachConst = [&](auto&& f) { L.forEachStateArray(f); };
+    for (std::size_t i = 0; i < L.p_.size(); ++i)
+    {
+        if (L.frozen_[i] == 0)
+        {
+            packParticle(w, forEachConst, i);
+        }
+    }
+    comm_.allGather(packed_, gathered_);
+    // each particle received over its copy in view, found by id
+    const std::size_t n = view.p_.size();
+    std::vector<char>& seen = view.removed_;
+    seen.assign(n, 0);
+    std::size_t received = 0;
+    for (const auto& m : gathered_)
+    {
+        Reader rd{m};
+        const std::uint64_t count = rd.get<std::uint64_t>();
+        for (std::uint64_t c = 0; c < count; ++c)
+        {
+            const std::int64_t id = Reader{m, rd.o}.get<std::int64_t>();
+            const long k = view.indexOfId(id);
+            if (k < 0 || view.frozen_[std::size_t(k)])
+            {
+                throw SimulationError("decomposed run: mobile particle " + std::to_string(id)
+                                      + " is not a mobile particle of the view");
+            }
+            view.forEachStateArray(
+                [&](auto& v)
+                {
+                    using T = typename std::decay_t<decltype(v)>::value_type;
+                    v[std::size_t(k)] = rd.get<T>();
+                });
+            seen[std::size_t(k)] = 1;
+            ++received;
+        }
+    }
+    // the mobile particles not received have left: removed, the others in
+    // their order
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        seen[i] = seen[i] || view.frozen_[i] ? 1 : 0;
+        kept += std::size_t(seen[i]);
+    }
+    if (kept < n)
+    {
+        const auto compact = [&](auto& v)
+        {
+            std::size_t o = 0;
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                if (seen[i])
+                {
+                    v[o++] = v[i];
+                }
+            }
+            v.resize(kept);
+        };
+        view.forEachStateArray(compact);
+        ++view.layout_;
+    }
+    view.removed_.clear();
+    view.resetDerivedArrays();
+    view.xAtBuild_ = view.p_.x;
+    view.dt_ = L.dt_;
+    view.skin_ = L.skin_;
+    view.time_ = L.time_;
+    view.step_ = L.step_;
+    view.nextId_ = std::max(view.nextId_, L.nextId_);
+    view.particlesChanged_ = false;
+    view.accClean_ = false;
+    view.entriesValid_ = false;
+    ++view.generation_;
+    view.list_->reset();
+    view.refreshMobileIndex();
+    view.forcesValid_ = true;
+    view.exits_ = gatherExits();
+    view.frozenForcesGathered_ = true;
+    std::vector<double> counts{double(L.stats_.activeContacts), double(L.stats_.wallContacts)};
+    comm_.sumOver(counts);
+    std::vector<double> builds{double(L.stats_.neighbourBuilds)};
     comm_.maxOver(builds);
     view.stats_.activeContacts = std::size_t(counts[0]);
     view.stats_.wallContacts = std::size_t(counts[1]);

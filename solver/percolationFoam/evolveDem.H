@@ -10,7 +10,7 @@
         }
         else if (demDomainsPtr)
         {
-            demDomainsPtr->advance(demSystem, nDemSubSteps, demFed > 0);
+            demDomainsPtr->advance(demSystem, nDemSubSteps, demFed);
         }
         else
         {

@@ -156,11 +156,6 @@ int main(int argc, char *argv[])
         long demFed = 0;
         try
         {
-            if (demDomainsPtr && demDict.feed().enabled)
-            {
-                // the next division reads the contact histories from the view
-                demDomainsPtr->completeView(demSystem);
-            }
             demFed = demHoldUp.feed(demSystem);
             if (demFed > 0)
             {

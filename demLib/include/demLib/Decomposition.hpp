@@ -144,6 +144,15 @@ public:
     double time() const;
     long stepCount() const;
     double timeStep() const;
+    /// Particles added to the run (a feed) without dividing it again: those
+    /// of view from index first on, view being the system this one was
+    /// divided from (or gathered into), the same on every rank. Each rank
+    /// keeps the new ones in its box; their ghosts are sent and every list
+    /// rebuilt now, and the forces computed as a serial run's first step
+    /// after an insertion does (collective). When the new particles change
+    /// the time step, the skin or the largest radius, every particle is
+    /// sent again with the new reach.
+    void insert(const System& view, std::size_t first);
 
     /// The sub-domain's system: its own particles and the ghosts.
     const System& local() const { return *local_; }
@@ -172,6 +181,16 @@ public:
     /// serial system that continues the run (a checkpoint of it restarts
     /// it). For outputs, statistics and the coupling, which read view.
     void gatherInto(System& view, bool histories) const;
+    /// The mobile particles' state into view, a system that holds every
+    /// particle of the run (the one this was divided from or gathered into
+    /// last, with the particles inserted since), in any order: each mobile
+    /// particle's state replaced by id, the ones that left removed (the
+    /// others keep their order), the frozen ones kept as they are (they do
+    /// not move; their contact forces are those of the last gatherInto).
+    /// What the coupling and the statistics read after every outer step,
+    /// at the cost of the mobile particles; gatherInto before an output
+    /// (collective).
+    void gatherMobileInto(System& view) const;
     /// The external forces (the coupling's) of the own particles set from
     /// those of view (every particle; found by id).
     void setExternalForces(const System& view);
@@ -218,6 +237,7 @@ private:
     /// recvIndex_[r] the ghosts of rank r's particles here (the same order).
     std::vector<std::vector<std::size_t>> sendIndex_;
     std::vector<std::vector<std::size_t>> recvIndex_;
+    std::vector<std::size_t> movingById_; ///< scratch of afterRebuild
     /// The ranks either list is not empty for, and the messages of the
     /// ghosts' exchange with them (kept from step to step)
     std::vector<int> peers_;
@@ -234,6 +254,7 @@ private:
     std::vector<PairHistory> pendingHistories_;
     std::size_t exitsBefore_ = 0;
     bool pendingRedistribution_ = false;
+    bool fullRedistribution_ = false; ///< the next one sends every particle again
     DecompositionStats stats_;
 };
 

@@ -404,6 +404,14 @@ private:
         f(wallNear_);
         f(guardNear_);
     }
+    /// The derived arrays sized to the particles, each as for a particle
+    /// just added (every wall evaluated, the guards on) until the next build
+    void resetDerivedArrays()
+    {
+        wallNear_.assign(p_.size(), ~std::uint64_t(0));
+        guardNear_.assign(p_.size(), 1);
+        nearGeneration_ = ~std::uint64_t(0);
+    }
 
     SimulationParams sim_;
     std::vector<MaterialParams> materials_;

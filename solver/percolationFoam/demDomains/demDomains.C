@@ -28,7 +28,7 @@ Foam::demDomains::~demDomains() = default;
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::demDomains::advance(dem::System& view, long n, bool viewChanged)
+void Foam::demDomains::advance(dem::System& view, long n, long appended)
 {
     if (!decided_)
     {
@@ -53,17 +53,33 @@ void Foam::demDomains::advance(dem::System& view, long n, bool viewChanged)
         view.step(n);
         return;
     }
-    const bool divide = !domain_ || viewChanged;
+    // Fed particles join the sub-domains where they are (the division is
+    // made again only at the first step, or when the view's clock has
+    // moved on without them: everything had left)
+    const bool divide =
+        !domain_
+     || (
+            appended > 0
+         && (
+                domain_->stepCount() != view.stepCount()
+             || domain_->time() != view.time()
+            )
+        );
     if (divide)
     {
         domain_.reset(new dem::DecomposedSystem(*comm_, view));
+    }
+    else if (appended > 0)
+    {
+        domain_->insert(view, view.particles().size() - std::size_t(appended));
     }
     else
     {
         domain_->setExternalForces(view);
     }
     domain_->step(n);
-    domain_->gatherInto(view, false);
+    // the frozen particles stay in the view as they are
+    domain_->gatherMobileInto(view);
     viewComplete_ = false;
     if (!reported_)
     {

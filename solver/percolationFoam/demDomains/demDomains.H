@@ -6,16 +6,18 @@ Description
     The DEM of a parallel run divided among the ranks (simulation.parallel
     domains): each rank advances the particles of its box of the DEM
     domain (dem::DecomposedSystem over MPI), and after each outer step the
-    whole state is gathered into the solver's dem::System on every rank
+    state is gathered into the solver's dem::System on every rank
     (the view), which the coupling, the statistics and the outputs read as
-    in a serial run. The decomposition is made from the view at the first
-    step and again after the view's particle set changed (a feed).
+    in a serial run: the mobile particles' state only, the frozen ones
+    staying in the view as they are (their contact forces gathered before
+    an output). The decomposition is made from the view at the first
+    step; particles fed into the view later join the sub-domains where
+    they are (dem::DecomposedSystem::insert).
 
     After an outer step the view has every particle's state but not the
     neighbour list and contact histories (their gathering and the view's
     list build cost some 30 DEM steps of the whole bed); completeView adds
-    them where they are read: before a checkpoint is written and before a
-    feed changes the view (the next division takes them from it).
+    them where they are read: before a checkpoint is written.
 
 SourceFiles
     demDomains.C
@@ -43,9 +45,9 @@ public:
     ~demDomains();
 
     //- Advance the view's particles n steps on the ranks' sub-domains and
-    //  gather the state back into it (collective). viewChanged: particles
-    //  were added to or removed from view since the last call.
-    void advance(dem::System& view, long n, bool viewChanged);
+    //  gather the state back into it (collective). appended: particles
+    //  added to the view since the last call (a feed), its last ones.
+    void advance(dem::System& view, long n, long appended);
 
     //- The neighbour list and contact histories gathered into the view, if
     //  the last advance left them out (collective; the view unchanged since)
