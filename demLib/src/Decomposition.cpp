@@ -582,7 +582,19 @@ void DecomposedSystem::afterDrift(detail::DriftFlags& flags, bool& anyLeaving)
     const int need = f[0] > 0 ? 1 : 0;
     const int leaving = f[1] > 0 ? 1 : 0;
     const int badRank = -f[2] < double(nRanks) ? int(-f[2]) : -1;
-    if (!need)
+    // A rebuild redistributes only when a particle changes owner or the
+    // ranks that hold it as a ghost (or after exits, an insertion): else
+    // the lists are made again where they are, the ghosts moved as in any
+    // step (a frozen bed whose fines stay inside their boxes costs its fines)
+    skipRedistribution_ = false;
+    if (need && !pendingRedistribution_ && badRank < 0)
+    {
+        std::vector<double>& c = changedFlag_;
+        c.assign({ownersOrGhostsChanged() ? 1.0 : 0.0});
+        comm_.maxOver(c);
+        skipRedistribution_ = c[0] == 0;
+    }
+    if (!need || skipRedistribution_)
     {
         // the ghosts' state, with the ranks that share ghosts with this
         // one only (their counts known on both sides since the rebuild)
@@ -625,6 +637,40 @@ void DecomposedSystem::afterDrift(detail::DriftFlags& flags, bool& anyLeaving)
                               + ": sub-domain " + std::to_string(badRank)
                               + " has a particle out of the domain or not a number (its own message says which)");
     }
+}
+
+bool DecomposedSystem::ownersOrGhostsChanged() const
+{
+    // since the last redistribution (the ghosts' lists made then, each own
+    // mobile particle in sendIndex_[q] of every rank q within reach of it)
+    const System& L = *local_;
+    const int me = comm_.rank();
+    const int nRanks = comm_.size();
+    std::size_t listed = 0;
+    for (int q = 0; q < nRanks; ++q)
+    {
+        for (std::size_t i : sendIndex_[std::size_t(q)])
+        {
+            if (!reaches(i, q))
+            {
+                return true;
+            }
+        }
+        listed += sendIndex_[std::size_t(q)].size();
+    }
+    std::size_t reached = 0;
+    for (std::size_t i : L.mobile_)
+    {
+        if (division_.owner(L.p_.x[i]) != me)
+        {
+            return true;
+        }
+        for (int q = 0; q < nRanks; ++q)
+        {
+            reached += q != me && reaches(i, q) ? 1 : 0;
+        }
+    }
+    return reached != listed;
 }
 
 bool DecomposedSystem::maybeRebalance()
@@ -686,6 +732,12 @@ void DecomposedSystem::redistribute()
     // otherwise the own particles that stay and the ghosts of frozen ones
     // (which do not move) stay where they are, and only the particles that
     // change owner and the ghosts of mobile ones are sent.
+    if (skipRedistribution_)
+    {
+        skipRedistribution_ = false;
+        ++stats_.localRebuilds;
+        return;
+    }
     const bool full = maybeRebalance() || fullRedistribution_;
     fullRedistribution_ = false;
     System& L = *local_;
@@ -804,10 +856,58 @@ void DecomposedSystem::redistribute()
     }
     const std::vector<std::vector<char>> in = comm_.exchange(out);
 
+    // The ghosts of mobile particles received again keep their places here
+    // with their state refreshed (so that the arrays are compacted only
+    // when a particle leaves this sub-domain): found by id in each rank's
+    // ghosts, after its own particles (a fixed size each).
+    std::size_t particleBytes = 0;
+    static_cast<const System&>(L).forEachStateArray(
+        [&](const auto& v) { particleBytes += sizeof(typename std::decay_t<decltype(v)>::value_type); });
+    std::unordered_map<std::int64_t, std::size_t>& mobileGhost = mobileGhostScratch_;
+    mobileGhost.clear();
+    for (std::size_t i = 0; i < n && !full; ++i)
+    {
+        if (L.frozen_[i] == ghostOfMobile)
+        {
+            mobileGhost.emplace(L.p_.id[i], i);
+        }
+    }
+    std::vector<long>& keptAt = keptGhostScratch_; // per ghost received: its place here, or -1
+    keptAt.clear();
+    std::size_t appended = 0;
+    for (int q = 0; q < nRanks; ++q)
+    {
+        Reader rd{in[std::size_t(q)]};
+        const std::uint64_t count = rd.get<std::uint64_t>();
+        rd.o += count * particleBytes;
+        appended += count;
+        const std::uint64_t ghosts = rd.get<std::uint64_t>();
+        for (std::uint64_t c = 0; c < ghosts; ++c)
+        {
+            const auto it = mobileGhost.find(Reader{in[std::size_t(q)], rd.o}.get<std::int64_t>());
+            if (it != mobileGhost.end())
+            {
+                keptAt.push_back(long(it->second));
+                stays[it->second] = 1;
+            }
+            else
+            {
+                keptAt.push_back(-1);
+                ++appended;
+            }
+            rd.o += particleBytes;
+        }
+    }
+
     // what stays, compacted (the list renumbered with it: the histories of
     // its pairs kept, the cells of a frozen packing too), then what came:
     // own particles from every rank in the order of the ranks, the ghosts
-    ++L.layout_;
+    const bool compacted = !full && std::find(stays.begin(), stays.end(), char(0)) != stays.end();
+    if (full || compacted || appended > 0)
+    {
+        ++L.layout_;
+    }
+    std::vector<long>& newIndex = L.newIndexScratch_;
     if (full)
     {
         L.forEachStateArray([](auto& v) { v.clear(); });
@@ -815,9 +915,8 @@ void DecomposedSystem::redistribute()
         L.list_->reset();
         ++L.generation_;
     }
-    else if (std::find(stays.begin(), stays.end(), char(0)) != stays.end())
+    else if (compacted)
     {
-        std::vector<long>& newIndex = L.newIndexScratch_;
         newIndex.assign(n, -1);
         std::size_t m = 0;
         for (std::size_t i = 0; i < n; ++i)
@@ -875,13 +974,27 @@ void DecomposedSystem::redistribute()
         }
     }
     pendingHistories_.clear();
+    std::size_t g = 0;
     for (int q = 0; q < nRanks; ++q)
     {
         Reader& rd = readers[std::size_t(q)];
         const std::uint64_t count = rd.get<std::uint64_t>();
-        for (std::uint64_t c = 0; c < count; ++c)
+        for (std::uint64_t c = 0; c < count; ++c, ++g)
         {
-            unpack(rd, true);
+            if (keptAt[g] < 0)
+            {
+                unpack(rd, true);
+                continue;
+            }
+            // a ghost kept: its state refreshed in place
+            const std::size_t k = compacted ? std::size_t(newIndex[std::size_t(keptAt[g])]) : std::size_t(keptAt[g]);
+            L.forEachStateArray(
+                [&](auto& v)
+                {
+                    using T = typename std::decay_t<decltype(v)>::value_type;
+                    v[k] = rd.get<T>();
+                });
+            L.frozen_[k] = ghostOfMobile;
         }
         const std::uint64_t histories = rd.get<std::uint64_t>();
         for (std::uint64_t c = 0; c < histories; ++c)

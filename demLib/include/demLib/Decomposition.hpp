@@ -16,6 +16,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace dem
@@ -114,6 +115,7 @@ struct DecompositionStats
     std::size_t owned = 0;
     std::size_t ghosts = 0;
     long redistributions = 0;
+    long localRebuilds = 0; ///< rebuilds that moved no particle between ranks
     long rebalances = 0;
     std::size_t bytesSent = 0;     ///< every message since the start
     std::size_t messagesSent = 0;  ///< non-empty messages to other ranks
@@ -238,6 +240,8 @@ private:
     std::vector<std::vector<std::size_t>> sendIndex_;
     std::vector<std::vector<std::size_t>> recvIndex_;
     std::vector<std::size_t> movingById_; ///< scratch of afterRebuild
+    std::unordered_map<std::int64_t, std::size_t> mobileGhostScratch_; ///< scratch of redistribute
+    std::vector<long> keptGhostScratch_;                                ///< scratch of redistribute
     /// The ranks either list is not empty for, and the messages of the
     /// ghosts' exchange with them (kept from step to step)
     std::vector<int> peers_;
@@ -254,6 +258,13 @@ private:
     std::vector<PairHistory> pendingHistories_;
     std::size_t exitsBefore_ = 0;
     bool pendingRedistribution_ = false;
+    /// this step's rebuild keeps the particles where they are (no owner or
+    /// ghost changed)
+    bool skipRedistribution_ = false;
+    std::vector<double> changedFlag_;
+    /// Whether an own mobile particle has left this box or the reach of a
+    /// rank that holds it as a ghost, or come within reach of another one
+    bool ownersOrGhostsChanged() const;
     bool fullRedistribution_ = false; ///< the next one sends every particle again
     DecompositionStats stats_;
 };

@@ -116,7 +116,7 @@ void Foam::demDomains::report() const
     {
         double(s.owned), double(s.ghosts), double(s.bytesSent),
         double(s.lastStepBytes), double(s.redistributions),
-        double(s.rebalances)
+        double(s.rebalances), double(s.localRebuilds)
     };
     std::vector<std::vector<char>> out
     (
@@ -138,7 +138,8 @@ void Foam::demDomains::report() const
         );
         Info<< "    rank " << label(r) << ": " << label(v[0])
             << " particles, " << label(v[1]) << " ghosts, "
-            << label(v[4]) << " redistributions, " << label(v[5])
+            << label(v[4]) << " redistributions, " << label(v[6])
+            << " rebuilds in place, " << label(v[5])
             << " rebalances; " << v[2]/1e6 << " MB sent, "
             << label(v[3]) << " bytes in the last step's ghost exchange"
             << nl;
