@@ -383,10 +383,46 @@ void DecomposedSystem::setUp(const System& serial)
         {
             own.push_back(i);
         }
-        else if (box.distance(serial.p_.x[i]) < serial.p_.radius[i] + reach())
+        else if (box.distance(serial.p_.x[i]) < serial.p_.radius[i] + reach() + slack())
         {
             ghost.push_back(i);
         }
+    }
+    // the ghosts' exchange: each mobile particle from its owner to every
+    // rank that holds it (every rank sees the same serial state)
+    sendIds_.assign(std::size_t(comm_.size()), {});
+    recvIds_.assign(std::size_t(comm_.size()), {});
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (serial.frozen_[i])
+        {
+            continue;
+        }
+        const int o = division_.owner(serial.p_.x[i]);
+        for (int q = 0; q < comm_.size(); ++q)
+        {
+            const double d = division_.boxes()[std::size_t(q)].distance(serial.p_.x[i]);
+            if (q == o || !(d < serial.p_.radius[i] + reach() + slack()))
+            {
+                continue;
+            }
+            if (o == me)
+            {
+                sendIds_[std::size_t(q)].push_back(serial.p_.id[i]);
+            }
+            if (q == me)
+            {
+                recvIds_[std::size_t(o)].push_back(serial.p_.id[i]);
+            }
+        }
+    }
+    for (auto& v : sendIds_)
+    {
+        std::sort(v.begin(), v.end());
+    }
+    for (auto& v : recvIds_)
+    {
+        std::sort(v.begin(), v.end());
     }
     const auto forEachConst = [&](auto&& f) { serial.forEachStateArray(f); };
     for (std::size_t i : own)
@@ -458,17 +494,31 @@ void DecomposedSystem::setUp(const System& serial)
     exitsBefore_ = L.exits_.size();
 }
 
+double DecomposedSystem::slack() const
+{
+    return slackSkins_ * local_->skin_;
+}
+
 double DecomposedSystem::reach() const
 {
-    // a pair is listed within r_i + r_j + skin: its partner within
-    // r_i + rMax + skin of the box (a margin for the round-off)
-    return rMax_ + local_->skin_ * (1 + 1e-6);
+    // a pair is listed within r_i + r_j + skin, and an own particle may be
+    // up to the slack outside its box: its partner within
+    // r_i + rMax + skin + slack of the box (a margin for the round-off)
+    return rMax_ + local_->skin_ * (1 + 1e-6) + slack();
 }
 
 bool DecomposedSystem::reaches(std::size_t i, int q) const
 {
     const System& L = *local_;
     return division_.boxes()[std::size_t(q)].distance(L.p_.x[i]) < L.p_.radius[i] + reach();
+}
+
+bool DecomposedSystem::held(std::size_t i, int q) const
+{
+    // sent as a ghost within the reach and a slack more: it may move that
+    // far before the holder needs it and does not have it
+    const System& L = *local_;
+    return division_.boxes()[std::size_t(q)].distance(L.p_.x[i]) < L.p_.radius[i] + reach() + slack();
 }
 
 bool DecomposedSystem::isGhost(std::size_t i) const
@@ -641,36 +691,33 @@ void DecomposedSystem::afterDrift(detail::DriftFlags& flags, bool& anyLeaving)
 
 bool DecomposedSystem::ownersOrGhostsChanged() const
 {
-    // since the last redistribution (the ghosts' lists made then, each own
-    // mobile particle in sendIndex_[q] of every rank q within reach of it)
+    // since the last redistribution: an own mobile particle more than the
+    // slack outside this box, or within reach of a rank that does not hold
+    // it (sendIds_ in the order of the ids)
     const System& L = *local_;
     const int me = comm_.rank();
     const int nRanks = comm_.size();
-    std::size_t listed = 0;
-    for (int q = 0; q < nRanks; ++q)
-    {
-        for (std::size_t i : sendIndex_[std::size_t(q)])
-        {
-            if (!reaches(i, q))
-            {
-                return true;
-            }
-        }
-        listed += sendIndex_[std::size_t(q)].size();
-    }
-    std::size_t reached = 0;
+    const DomainBox& box = division_.boxes()[std::size_t(me)];
+    const double out = slack();
     for (std::size_t i : L.mobile_)
     {
-        if (division_.owner(L.p_.x[i]) != me)
+        if (box.distance(L.p_.x[i]) > out)
         {
             return true;
         }
         for (int q = 0; q < nRanks; ++q)
         {
-            reached += q != me && reaches(i, q) ? 1 : 0;
+            if (q != me && reaches(i, q))
+            {
+                const std::vector<std::int64_t>& ids = sendIds_[std::size_t(q)];
+                if (!std::binary_search(ids.begin(), ids.end(), L.p_.id[i]))
+                {
+                    return true;
+                }
+            }
         }
     }
-    return reached != listed;
+    return false;
 }
 
 bool DecomposedSystem::maybeRebalance()
@@ -731,7 +778,8 @@ void DecomposedSystem::redistribute()
     // After a new division every particle goes again where it belongs;
     // otherwise the own particles that stay and the ghosts of frozen ones
     // (which do not move) stay where they are, and only the particles that
-    // change owner and the ghosts of mobile ones are sent.
+    // change owner and the ghosts of mobile ones are sent. An own particle
+    // changes owner when it is more than the slack outside its box.
     if (skipRedistribution_)
     {
         skipRedistribution_ = false;
@@ -744,8 +792,9 @@ void DecomposedSystem::redistribute()
     const int nRanks = comm_.size();
     const int me = comm_.rank();
     const std::size_t n = L.p_.size();
+    const DomainBox& box = division_.boxes()[std::size_t(me)];
     // where each own particle goes: its owner (the first entry), and the
-    // ranks near enough to hold it as a ghost
+    // ranks that are to hold it as a ghost
     std::vector<std::size_t> destStart(n + 1, 0);
     std::vector<int> dest;
     for (std::size_t i = 0; i < n; ++i)
@@ -754,11 +803,12 @@ void DecomposedSystem::redistribute()
         // division stands
         if (L.frozen_[i] == 0 || (full && L.frozen_[i] == 1))
         {
-            const int o = division_.owner(L.p_.x[i]);
+            const bool keep = !full && L.frozen_[i] == 0 && !(box.distance(L.p_.x[i]) > slack());
+            const int o = keep ? me : division_.owner(L.p_.x[i]);
             dest.push_back(o);
             for (int q = 0; q < nRanks; ++q)
             {
-                if (q != o && reaches(i, q))
+                if (q != o && held(i, q))
                 {
                     dest.push_back(q);
                 }
@@ -783,6 +833,18 @@ void DecomposedSystem::redistribute()
             stays[i] = L.frozen_[i] == 1 || L.frozen_[i] == ghostOfFrozen ? 1 : 0;
         }
     }
+    // the ghosts' exchange from now: the own mobile particles that stay,
+    // to the ranks that hold them (those received: their lists come with them)
+    for (auto& v : sendIds_)
+    {
+        v.clear();
+    }
+    for (auto& v : recvIds_)
+    {
+        v.clear();
+    }
+    sendIds_.resize(std::size_t(nRanks));
+    recvIds_.resize(std::size_t(nRanks));
     std::vector<char> sent(n, 0);
     std::vector<std::vector<std::size_t>> ownTo(static_cast<std::size_t>(nRanks));
     std::vector<std::vector<std::size_t>> ghostTo(static_cast<std::size_t>(nRanks));
@@ -792,6 +854,12 @@ void DecomposedSystem::redistribute()
         {
             const int q = dest[d];
             const bool owner = d == destStart[i];
+            if (!full && !owner && L.frozen_[i] == 0 && dest[destStart[i]] == me)
+            {
+                // (after a new division every particle comes with its list,
+                // to itself too)
+                sendIds_[std::size_t(q)].push_back(L.p_.id[i]);
+            }
             if (!full && ((owner && q == me) || (!owner && L.frozen_[i] == 1)))
             {
                 continue; // stays here, or a frozen ghost that stays there
@@ -828,6 +896,8 @@ void DecomposedSystem::redistribute()
             }
         }
     }
+    // each own particle with the ranks that are to hold it as a ghost, each
+    // ghost with its owner
     std::vector<std::vector<char>> out(static_cast<std::size_t>(nRanks));
     const auto forEachConst = [&](auto&& f) { static_cast<const System&>(L).forEachStateArray(f); };
     for (int q = 0; q < nRanks; ++q)
@@ -837,11 +907,17 @@ void DecomposedSystem::redistribute()
         for (std::size_t i : ownTo[std::size_t(q)])
         {
             packParticle(w, forEachConst, i);
+            w.put(std::uint32_t(destStart[i + 1] - destStart[i] - 1));
+            for (std::size_t d = destStart[i] + 1; d < destStart[i + 1]; ++d)
+            {
+                w.put(std::int32_t(dest[d]));
+            }
         }
         w.put(std::uint64_t(ghostTo[std::size_t(q)].size()));
         for (std::size_t i : ghostTo[std::size_t(q)])
         {
             packParticle(w, forEachConst, i);
+            w.put(std::int32_t(dest[destStart[i]]));
         }
         w.put(std::uint64_t(histTo[std::size_t(q)].size()));
         for (const PairHistory& h : histTo[std::size_t(q)])
@@ -859,7 +935,7 @@ void DecomposedSystem::redistribute()
     // The ghosts of mobile particles received again keep their places here
     // with their state refreshed (so that the arrays are compacted only
     // when a particle leaves this sub-domain): found by id in each rank's
-    // ghosts, after its own particles (a fixed size each).
+    // ghosts, after its own particles.
     std::size_t particleBytes = 0;
     static_cast<const System&>(L).forEachStateArray(
         [&](const auto& v) { particleBytes += sizeof(typename std::decay_t<decltype(v)>::value_type); });
@@ -879,7 +955,11 @@ void DecomposedSystem::redistribute()
     {
         Reader rd{in[std::size_t(q)]};
         const std::uint64_t count = rd.get<std::uint64_t>();
-        rd.o += count * particleBytes;
+        for (std::uint64_t c = 0; c < count; ++c)
+        {
+            rd.o += particleBytes;
+            rd.o += std::size_t(rd.get<std::uint32_t>()) * sizeof(std::int32_t);
+        }
         appended += count;
         const std::uint64_t ghosts = rd.get<std::uint64_t>();
         for (std::uint64_t c = 0; c < ghosts; ++c)
@@ -895,7 +975,7 @@ void DecomposedSystem::redistribute()
                 keptAt.push_back(-1);
                 ++appended;
             }
-            rd.o += particleBytes;
+            rd.o += particleBytes + sizeof(std::int32_t);
         }
     }
 
@@ -971,6 +1051,15 @@ void DecomposedSystem::redistribute()
         for (std::uint64_t c = 0; c < count; ++c)
         {
             unpack(rd, false);
+            const std::uint32_t holders = rd.get<std::uint32_t>();
+            for (std::uint32_t h = 0; h < holders; ++h)
+            {
+                const std::int32_t r = rd.get<std::int32_t>();
+                if (L.frozen_.back() == 0)
+                {
+                    sendIds_[std::size_t(r)].push_back(L.p_.id.back());
+                }
+            }
         }
     }
     pendingHistories_.clear();
@@ -981,26 +1070,43 @@ void DecomposedSystem::redistribute()
         const std::uint64_t count = rd.get<std::uint64_t>();
         for (std::uint64_t c = 0; c < count; ++c, ++g)
         {
+            std::size_t k;
             if (keptAt[g] < 0)
             {
                 unpack(rd, true);
-                continue;
+                k = L.p_.size() - 1;
             }
-            // a ghost kept: its state refreshed in place
-            const std::size_t k = compacted ? std::size_t(newIndex[std::size_t(keptAt[g])]) : std::size_t(keptAt[g]);
-            L.forEachStateArray(
-                [&](auto& v)
-                {
-                    using T = typename std::decay_t<decltype(v)>::value_type;
-                    v[k] = rd.get<T>();
-                });
-            L.frozen_[k] = ghostOfMobile;
+            else
+            {
+                // a ghost kept: its state refreshed in place
+                k = compacted ? std::size_t(newIndex[std::size_t(keptAt[g])]) : std::size_t(keptAt[g]);
+                L.forEachStateArray(
+                    [&](auto& v)
+                    {
+                        using T = typename std::decay_t<decltype(v)>::value_type;
+                        v[k] = rd.get<T>();
+                    });
+                L.frozen_[k] = ghostOfMobile;
+            }
+            const std::int32_t owner = rd.get<std::int32_t>();
+            if (L.frozen_[k] == ghostOfMobile)
+            {
+                recvIds_[std::size_t(owner)].push_back(L.p_.id[k]);
+            }
         }
         const std::uint64_t histories = rd.get<std::uint64_t>();
         for (std::uint64_t c = 0; c < histories; ++c)
         {
             pendingHistories_.push_back(rd.get<PairHistory>());
         }
+    }
+    for (auto& v : sendIds_)
+    {
+        std::sort(v.begin(), v.end());
+    }
+    for (auto& v : recvIds_)
+    {
+        std::sort(v.begin(), v.end());
     }
     // the histories received are set by id after the build
     L.accClean_ = false;
@@ -1014,49 +1120,37 @@ void DecomposedSystem::afterRebuild()
     System& L = *local_;
     const int nRanks = comm_.size();
     const std::size_t n = L.p_.size();
-    // The ghosts' exchange, from the owners chosen now: each own mobile
-    // particle to the ranks within reach of it, each ghost of a mobile one
-    // from its owner, both in the order of the ids (the same choice on both
-    // sides: the same positions, boxes and reach). A frozen particle does
-    // not move: its ghosts need no refresh, and it is not looked at here
-    // (a frozen bed costs its fines).
+    // The ghosts' exchange: each own mobile particle to the ranks that hold
+    // it, each ghost of a mobile one from its owner, both in the order of
+    // the ids (the lists made at the last redistribution; the places found
+    // again after this build). A frozen particle does not move: its ghosts
+    // need no refresh (a frozen bed costs its fines).
     std::size_t ghosts = 0;
-    std::vector<std::size_t>& byId = movingById_;
-    byId.clear();
     for (std::size_t i = 0; i < n; ++i)
     {
         ghosts += L.frozen_[i] >= 2 ? 1 : 0;
-        if (L.frozen_[i] == 0 || L.frozen_[i] == ghostOfMobile)
-        {
-            byId.push_back(i);
-        }
-    }
-    std::sort(byId.begin(), byId.end(), [&](std::size_t a, std::size_t b) { return L.p_.id[a] < L.p_.id[b]; });
-    for (auto& v : sendIndex_)
-    {
-        v.clear();
-    }
-    for (auto& v : recvIndex_)
-    {
-        v.clear();
     }
     sendIndex_.resize(std::size_t(nRanks));
     recvIndex_.resize(std::size_t(nRanks));
-    const int me = comm_.rank();
-    for (std::size_t i : byId)
+    const auto place = [&](const std::vector<std::int64_t>& ids, std::vector<std::size_t>& at)
     {
-        if (L.frozen_[i] == ghostOfMobile)
+        at.clear();
+        for (std::int64_t id : ids)
         {
-            recvIndex_[std::size_t(division_.owner(L.p_.x[i]))].push_back(i);
-            continue;
-        }
-        for (int q = 0; q < nRanks; ++q)
-        {
-            if (q != me && reaches(i, q))
+            const long i = L.indexOfId(id);
+            if (i < 0)
             {
-                sendIndex_[std::size_t(q)].push_back(i);
+                throw SimulationError("decomposed run: particle " + std::to_string(id)
+                                      + " of the ghosts' exchange is not in sub-domain "
+                                      + std::to_string(comm_.rank()));
             }
+            at.push_back(std::size_t(i));
         }
+    };
+    for (int q = 0; q < nRanks; ++q)
+    {
+        place(sendIds_[std::size_t(q)], sendIndex_[std::size_t(q)]);
+        place(recvIds_[std::size_t(q)], recvIndex_[std::size_t(q)]);
     }
     peers_.clear();
     for (int q = 0; q < nRanks; ++q)

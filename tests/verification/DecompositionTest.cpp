@@ -21,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -605,7 +606,7 @@ TEST(Decomposition, BisectionBalancesTheWeightsAndTilesTheDomain)
 // column, where beads of 3 mm already fall, some of the fines below the
 // sieve to leave through the exit plane (the first feed changes the time
 // step and the skin, the fourth the largest radius with three spheres of
-// 14 mm: every particle is sent again; the others join the division as it
+// 24 mm: every particle is sent again; the others join the division as it
 // is), each sub-domain holding as ghosts the particles within reach of it. The solver's view, gathered after each feed
 // (the mobile particles only, or all), holds the whole state. One
 // sub-domain is the serial run bit for bit; 2 and 3 follow it within the
@@ -634,7 +635,7 @@ std::unique_ptr<dem::System> frozenBedWithBeads()
         std::vector<dem::MaterialParams>{demTest::material("glass", 1e7, 0.3, 2500, 0.4, 5e-4, 0.3)},
         std::vector<dem::GroupParams>{
             packing, demTest::group("fines", "glass", 0.002), demTest::group("beads", "glass", 0.003),
-            demTest::group("boulders", "glass", 0.014)},
+            demTest::group("boulders", "glass", 0.024)},
         std::vector<dem::WallParams>{sieve, column}, exit);
     dem::InsertionParams ins;
     ins.group = "packing";
@@ -680,7 +681,7 @@ std::size_t feedFines(dem::System& s, int k)
         ins.seed = 300;
         ins.region.centre = Vec3(0, 0, 0.16);
         ins.region.height = 0.04;
-        ins.velocity = Vec3(0, 0, -1.5);
+        ins.velocity = Vec3::Zero();
         fed += std::size_t(s.insertRandom(ins));
     }
     return fed;
@@ -727,6 +728,7 @@ TEST(Decomposition, FedParticlesJoinTheSubdomainsAndFollowTheSerialRun)
     {
         DecomposedResult r;
         std::mutex m;
+        std::vector<std::size_t> crossings(std::size_t(n), 0);
         dem::runInProcess(n,
             [&](dem::Communicator& comm)
             {
@@ -747,33 +749,57 @@ TEST(Decomposition, FedParticlesJoinTheSubdomainsAndFollowTheSerialRun)
                     }
                     const std::size_t fed = feedFines(*view, k);
                     dom.insert(*view, view->particles().size() - fed);
-                    // the ghosts here: every particle of another box within
-                    // its radius + the largest radius + the skin of this box
+                    // every partner within r_i + r_j + skin of an own particle
+                    // is here, own or a ghost (but two frozen)
                     const dem::System& loc = dom.local();
                     const dem::Particles& all = view->particles();
+                    std::map<std::int64_t, std::size_t> here;
+                    for (std::size_t i = 0; i < loc.particles().size(); ++i)
+                    {
+                        here[loc.particles().id[i]] = i;
+                    }
+                    std::size_t missing = 0, crossing = 0;
+                    for (std::size_t i = 0; i < loc.particles().size(); ++i)
+                    {
+                        if (dom.isGhost(i))
+                        {
+                            continue;
+                        }
+                        const Vec3& xi = loc.particles().x[i];
+                        const double ri = loc.particles().radius[i];
+                        for (std::size_t j = 0; j < all.size(); ++j)
+                        {
+                            const double cut = ri + all.radius[j] + loc.skin();
+                            if (all.id[j] == loc.particles().id[i] || (all.x[j] - xi).squaredNorm() >= cut * cut
+                                || (loc.particles().group[i] == 0 && all.group[j] == 0)) // the packing: frozen
+                            {
+                                continue;
+                            }
+                            const auto it = here.find(all.id[j]);
+                            missing += it == here.end() ? 1 : 0;
+                            crossing += it != here.end() && dom.isGhost(it->second) ? 1 : 0;
+                        }
+                    }
+                    EXPECT_EQ(missing, 0u) << "sub-domain " << comm.rank() << " after feed " << k;
+                    // and, whatever is near now, every particle owned
+                    // elsewhere within its radius + the largest radius + the
+                    // skin of this box (a particle of any size may come)
                     const dem::DomainBox& box = dom.division().boxes()[std::size_t(comm.rank())];
                     double rMax = 0;
                     for (double r : all.radius)
                     {
                         rMax = std::max(rMax, r);
                     }
-                    std::set<std::int64_t> ghosts, expected;
-                    for (std::size_t i = 0; i < loc.particles().size(); ++i)
-                    {
-                        if (dom.isGhost(i))
-                        {
-                            ghosts.insert(loc.particles().id[i]);
-                        }
-                    }
+                    std::size_t absent = 0;
                     for (std::size_t j = 0; j < all.size(); ++j)
                     {
-                        if (dom.division().owner(all.x[j]) != comm.rank()
-                            && box.distance(all.x[j]) < all.radius[j] + rMax + loc.skin() * (1 + 1e-6))
-                        {
-                            expected.insert(all.id[j]);
-                        }
+                        const auto it = here.find(all.id[j]);
+                        const bool ownHere = it != here.end() && !dom.isGhost(it->second);
+                        absent += !ownHere && it == here.end()
+                                && box.distance(all.x[j]) < all.radius[j] + rMax + loc.skin() ? 1 : 0;
                     }
-                    EXPECT_EQ(ghosts, expected) << "sub-domain " << comm.rank() << " after feed " << k;
+                    EXPECT_EQ(absent, 0u) << "sub-domain " << comm.rank() << " after feed " << k;
+                    crossings[std::size_t(comm.rank())] += crossing;
                 }
                 dom.step(stepsPerFeed);
                 const dem::Particles all = dom.gather();
@@ -800,6 +826,11 @@ TEST(Decomposition, FedParticlesJoinTheSubdomainsAndFollowTheSerialRun)
                 }
             });
         ASSERT_EQ(r.state.size(), ref.size()) << n << " sub-domains: every fed particle is there once";
+        if (n > 1)
+        {
+            EXPECT_GT(*std::max_element(crossings.begin(), crossings.end()), 10u)
+                << n << " sub-domains: pairs with ghosts";
+        }
         if (n == 1)
         {
             EXPECT_EQ(r.exits, serial->exits().size());

@@ -212,11 +212,17 @@ private:
     /// A new division when the load is uneven (collective); returns
     /// whether it was made.
     bool maybeRebalance();
-    /// The distance from a box within which a particle is a ghost there,
-    /// beyond its radius.
+    /// How far an own particle may be outside its box before it changes
+    /// owner (and how much farther than the reach a ghost is sent).
+    double slack() const;
+    /// The distance from a box within which a particle must be a ghost
+    /// there, beyond its radius.
     double reach() const;
     /// Whether local particle i is within reach of rank q's box.
     bool reaches(std::size_t i, int q) const;
+    /// Whether local particle i is to be sent to rank q as a ghost (within
+    /// the reach and the slack).
+    bool held(std::size_t i, int q) const;
     /// This rank's own particles (their whole state) and, with histories,
     /// the contact histories of their pairs, as a message.
     void packOwn(bool histories, std::vector<char>& into) const;
@@ -228,18 +234,23 @@ private:
     Bisection division_;
     double frozenWeight_ = 0.1;
     double rebalanceRatio_ = 1.2;
+    double slackSkins_ = 2; ///< the slack in skins
     double rMax_ = 0; ///< the largest radius of all particles
     std::unique_ptr<System> local_;
     // the messages of gatherInto, kept between calls (their memory reused)
     mutable std::vector<char> packed_;
     mutable std::vector<std::vector<char>> gathered_;
     std::unique_ptr<detail::DomainHook> hook_;
+    /// The ghosts' exchange by id, from the last redistribution:
+    /// sendIds_[r] the own mobile particles rank r holds as ghosts,
+    /// recvIds_[r] the ghosts of rank r's mobile particles here (ascending)
+    std::vector<std::vector<std::int64_t>> sendIds_;
+    std::vector<std::vector<std::int64_t>> recvIds_;
     /// The ghosts' exchange: sendIndex_[r] the own particles rank r holds
     /// as ghosts (local indices, in the order of the ids), and
     /// recvIndex_[r] the ghosts of rank r's particles here (the same order).
     std::vector<std::vector<std::size_t>> sendIndex_;
     std::vector<std::vector<std::size_t>> recvIndex_;
-    std::vector<std::size_t> movingById_; ///< scratch of afterRebuild
     std::unordered_map<std::int64_t, std::size_t> mobileGhostScratch_; ///< scratch of redistribute
     std::vector<long> keptGhostScratch_;                                ///< scratch of redistribute
     /// The ranks either list is not empty for, and the messages of the

@@ -11,6 +11,7 @@
 #include "IOstreams.H"
 
 #include <string>
+#include <cstdlib>
 #include <vector>
 
 
@@ -67,7 +68,7 @@ void Foam::demDomains::advance(dem::System& view, long n, long appended)
         );
     if (divide)
     {
-        domain_.reset(new dem::DecomposedSystem(*comm_, view));
+        domain_.reset(new dem::DecomposedSystem(*comm_, view, std::getenv("FW") ? std::atof(std::getenv("FW")) : 0.1));
     }
     else if (appended > 0)
     {
