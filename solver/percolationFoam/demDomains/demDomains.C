@@ -11,7 +11,6 @@
 #include "IOstreams.H"
 
 #include <string>
-#include <cstdlib>
 #include <vector>
 
 
@@ -68,7 +67,7 @@ void Foam::demDomains::advance(dem::System& view, long n, long appended)
         );
     if (divide)
     {
-        domain_.reset(new dem::DecomposedSystem(*comm_, view, std::getenv("FW") ? std::atof(std::getenv("FW")) : 0.1));
+        domain_.reset(new dem::DecomposedSystem(*comm_, view));
     }
     else if (appended > 0)
     {
