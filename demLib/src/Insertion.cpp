@@ -86,10 +86,31 @@ long System::insertRandom(const InsertionParams& ip)
         const std::int64_t cz = std::int64_t(std::floor(x.z() / h));
         return std::array<std::int64_t, 3>{cx, cy, cz};
     };
+    // Only the particles that can touch a place in the region (every
+    // candidate centre lies in the region's bounding box): a feed into a
+    // bed of 10^5 spheres looks at those near the feed
+    Vec3 regionLo, regionHi;
+    if (reg.shape == InsertionRegion::Shape::cylinder)
+    {
+        regionLo = reg.centre - Vec3(reg.radius, reg.radius, 0);
+        regionHi = reg.centre + Vec3(reg.radius, reg.radius, reg.height);
+    }
+    else
+    {
+        regionLo = reg.boxMin;
+        regionHi = reg.boxMax;
+    }
+    const double rNewMax = 0.5 * dNewMax;
     std::map<std::array<std::int64_t, 3>, std::vector<std::size_t>> cells;
     for (std::size_t i = 0; i < p_.size(); ++i)
     {
-        cells[key(p_.x[i])].push_back(i);
+        const Vec3 below = (regionLo - p_.x[i]).cwiseMax(0.0);
+        const Vec3 above = (p_.x[i] - regionHi).cwiseMax(0.0);
+        const double reach = rNewMax + p_.radius[i];
+        if ((below + above).squaredNorm() < reach * reach * (1 + 1e-9))
+        {
+            cells[key(p_.x[i])].push_back(i);
+        }
     }
     auto overlaps = [&](const Vec3& x, double r)
     {

@@ -1,7 +1,8 @@
 // Random insertion: deterministic for a seed, no overlap (among the new
 // particles and with those already there), every sphere entirely inside its
 // region, diameters from the group's distribution (its bounds, and the
-// uniform distribution by a Kolmogorov-Smirnov test).
+// uniform distribution by a Kolmogorov-Smirnov test), and clear of spheres
+// outside the region that reach into it.
 #include "TestSupport.hpp"
 
 #include "demLib/Error.hpp"
@@ -184,4 +185,51 @@ TEST(RandomInsertion, OverfullRegionIsReported)
     ins.region.boxMin = Vec3(0, 0, 0);
     ins.region.boxMax = Vec3(0.02, 0.02, 0.02);
     EXPECT_THROW(s->insertRandom(ins), dem::SimulationError);
+}
+
+TEST(RandomInsertion, SpheresOutsideTheRegionThatReachIntoItAreAvoided)
+{
+    // A wall of 10 mm spheres whose centres lie outside the box region, each
+    // reaching 4 mm into it across a face, an edge or a corner: the fines
+    // inserted in the box (up to 3 mm) keep clear of them (one more, farther
+    // out, reaches no place in the box).
+    auto s = emptySystem();
+    const double r = 0.005;
+    const Vec3 lo(0, 0, 0), hi(0.03, 0.03, 0.03);
+    std::vector<Vec3> centres;
+    for (double u : {0.005, 0.015, 0.025})
+    {
+        for (double v : {0.005, 0.015, 0.025})
+        {
+            centres.emplace_back(u, v, -0.001);       // below the bottom face
+            centres.emplace_back(u, 0.031, v);        // beyond the face y = hi
+        }
+    }
+    centres.emplace_back(0.031, 0.031, 0.031);        // beyond the corner
+    centres.emplace_back(-0.0009, 0.015, 0.015);      // 0.9 mm outside x = lo
+    centres.emplace_back(0.0357, 0.015, 0.015);       // 5.7 mm out: clear of the box
+    for (const Vec3& c : centres)
+    {
+        s->addParticle(0, 2 * r, c, Vec3::Zero());
+    }
+    dem::InsertionParams fine;
+    fine.group = "fines";
+    fine.count = 700;
+    fine.seed = 5;
+    fine.region.shape = dem::InsertionRegion::Shape::box;
+    fine.region.boxMin = lo;
+    fine.region.boxMax = hi;
+    ASSERT_EQ(s->insertRandom(fine), 700);
+    // the fines' gaps, to one another and to the wall (whose spheres touch)
+    const dem::Particles& p = s->particles();
+    double gap = 1e9;
+    for (std::size_t i = centres.size(); i < p.size(); ++i)
+    {
+        for (std::size_t j = 0; j < i; ++j)
+        {
+            gap = std::min(gap, (p.x[j] - p.x[i]).norm() - p.radius[i] - p.radius[j]);
+        }
+    }
+    EXPECT_GE(gap, 0.0);
+    EXPECT_LT(gap, 1e-3) << "the fines fill the box up to the wall";
 }
