@@ -177,7 +177,22 @@ void System::rebuildNeighbours()
         sortParticles();
     }
     list_->build(p_.x, p_.radius, frozen_, movingIndex(), skin_, nThreads_, generation_);
-    xAtBuild_ = p_.x;
+    // A frozen particle does not move, and its position at the build goes
+    // with it through every reordering: copied once per particle set, then
+    // the moving particles' only (a frozen bed of 10^5 spheres copied all
+    // at every rebuild)
+    if (xAtBuildGeneration_ == generation_ && xAtBuild_.size() == p_.size())
+    {
+        for (std::size_t i : movingIndex())
+        {
+            xAtBuild_[i] = p_.x[i];
+        }
+    }
+    else
+    {
+        xAtBuild_ = p_.x;
+        xAtBuildGeneration_ = generation_;
+    }
     refreshMobileIndex();
     updateWallNear(true);
     ++stats_.neighbourBuilds;

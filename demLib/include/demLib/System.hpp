@@ -427,6 +427,8 @@ private:
 
     Particles p_;
     std::vector<Vec3> xAtBuild_;
+    /// the particle set whose frozen positions xAtBuild_ holds (rebuildNeighbours)
+    std::uint64_t xAtBuildGeneration_ = ~std::uint64_t(0);
     std::vector<std::vector<ContactHistory>> wallHistory_; ///< [wall][particle]
     std::vector<std::uint64_t> wallNear_;                  ///< per particle: bit w, wall w is evaluated
     /// per particle: within a skin of the domain's bounds or of the exit
