@@ -924,13 +924,8 @@ void DecomposedSystem::redistribute()
         {
             w.put(h);
         }
-        if (q != me)
-        {
-            stats_.bytesSent += out[std::size_t(q)].size();
-            stats_.messagesSent += 1;
-        }
     }
-    const std::vector<std::vector<char>> in = comm_.exchange(out);
+    const std::vector<std::vector<char>> in = exchangeNear(out, full);
 
     // The ghosts of mobile particles received again keep their places here
     // with their state refreshed (so that the arrays are compacted only
@@ -1113,6 +1108,102 @@ void DecomposedSystem::redistribute()
     L.entriesValid_ = false;
     pendingRedistribution_ = false;
     ++stats_.redistributions;
+}
+
+std::vector<int> DecomposedSystem::nearRanks() const
+{
+    // An own particle is at most the slack and half a skin outside this box
+    // at a redistribution (it was within the slack at the last rebuild): it
+    // goes to the box that holds it, and as a ghost to the boxes within
+    // its radius, the reach and the slack of it. The same boxes and the same
+    // distance on every rank: a symmetric relation.
+    const int me = comm_.rank();
+    const DomainBox& a = division_.boxes()[std::size_t(me)];
+    const double d = rMax_ + reach() + 2 * slack() + local_->skin_;
+    std::vector<int> near;
+    for (int q = 0; q < comm_.size(); ++q)
+    {
+        if (q == me)
+        {
+            continue;
+        }
+        const DomainBox& b = division_.boxes()[std::size_t(q)];
+        const Vec3 gap = (b.lo - a.hi).cwiseMax(a.lo - b.hi).cwiseMax(0.0);
+        if (gap.norm() < d)
+        {
+            near.push_back(q);
+        }
+    }
+    return near;
+}
+
+std::vector<std::vector<char>> DecomposedSystem::exchangeNear(const std::vector<std::vector<char>>& out, bool full)
+{
+    // A redistribution's messages: after a new division with every rank;
+    // otherwise with the ranks whose boxes are near this one only (point to
+    // point: the sizes, then the messages), unless a rank has something
+    // for one farther away (then, decided together, with every rank). A
+    // rank not written to gets an empty message: no particle, ghost or
+    // history (three zero counts).
+    const int me = comm_.rank();
+    const int nRanks = comm_.size();
+    constexpr std::size_t emptyBytes = 3 * sizeof(std::uint64_t);
+    std::vector<int> near;
+    bool everyRank = full;
+    if (!full)
+    {
+        near = nearRanks();
+        std::vector<char> isNear(std::size_t(nRanks), 0);
+        for (int q : near)
+        {
+            isNear[std::size_t(q)] = 1;
+        }
+        bool farther = false;
+        for (int q = 0; q < nRanks; ++q)
+        {
+            farther = farther || (q != me && !isNear[std::size_t(q)] && out[std::size_t(q)].size() > emptyBytes);
+        }
+        std::vector<double> f{farther ? 1.0 : 0.0};
+        comm_.maxOver(f);
+        everyRank = f[0] > 0;
+    }
+    if (everyRank)
+    {
+        for (int q = 0; q < nRanks; ++q)
+        {
+            if (q != me)
+            {
+                stats_.bytesSent += out[std::size_t(q)].size();
+                stats_.messagesSent += 1;
+                stats_.redistributionMessages += 1;
+            }
+        }
+        return comm_.exchange(out);
+    }
+    std::vector<std::vector<char>> sizeOut(near.size()), sizeIn(near.size(), std::vector<char>(sizeof(std::uint64_t)));
+    std::vector<std::vector<char>> nearOut(near.size()), nearIn(near.size());
+    for (std::size_t k = 0; k < near.size(); ++k)
+    {
+        nearOut[k] = out[std::size_t(near[k])];
+        Writer w{sizeOut[k]};
+        w.put(std::uint64_t(nearOut[k].size()));
+        stats_.bytesSent += nearOut[k].size();
+        stats_.messagesSent += 1;
+        stats_.redistributionMessages += 1;
+    }
+    comm_.exchangeWithPeers(near, sizeOut, sizeIn);
+    for (std::size_t k = 0; k < near.size(); ++k)
+    {
+        nearIn[k].resize(std::size_t(Reader{sizeIn[k]}.get<std::uint64_t>()));
+    }
+    comm_.exchangeWithPeers(near, nearOut, nearIn);
+    std::vector<std::vector<char>> in(std::size_t(nRanks), std::vector<char>(emptyBytes, 0));
+    in[std::size_t(me)] = out[std::size_t(me)];
+    for (std::size_t k = 0; k < near.size(); ++k)
+    {
+        in[std::size_t(near[k])] = std::move(nearIn[k]);
+    }
+    return in;
 }
 
 void DecomposedSystem::afterRebuild()

@@ -163,19 +163,64 @@ TEST(Decomposition, TwoThreeAndFourSubdomainsFollowTheSerialRunWithinRoundOffGro
         const auto [dx, dv] = difference(r.state, ref);
         std::size_t ghosts = 0;
         long rebuilds = 0;
+        std::size_t fewest = SIZE_MAX;
         for (const auto& s : r.stats)
         {
             ghosts += s.ghosts;
             rebuilds = std::max(rebuilds, s.redistributions);
+            fewest = std::min(fewest, s.redistributionMessages);
         }
-        std::printf("%d sub-domains: dx %.3g m, dv %.3g m/s; %zu ghosts in all, %ld redistributions\n", n, dx, dv,
-            ghosts, rebuilds);
+        std::printf("%d sub-domains: dx %.3g m, dv %.3g m/s; %zu ghosts in all, %ld redistributions, a rank's "
+                    "fewest messages in them %zu\n",
+            n, dx, dv, ghosts, rebuilds, fewest);
+
         EXPECT_GT(ghosts, 0u) << n << " sub-domains";
         EXPECT_EQ(r.exits, serial->exits().size()) << n << " sub-domains";
         EXPECT_LE(dx, std::max(100 * growthX, 1e-15 * d)) << n << " sub-domains";
         EXPECT_LE(dx, 1e-9 * d) << n << " sub-domains";
         EXPECT_LE(dv, std::max(100 * growthV, 1e-15 * vMax)) << n << " sub-domains";
     }
+}
+
+// Four slabs of the column along its axis: a redistribution sends to the
+// ranks whose boxes are near (the next slab) only, and the run follows the
+// serial one as the bisection's boxes do.
+TEST(Decomposition, RedistributionsGoToTheNearRanksOnly)
+{
+    const long steps = 3000;
+    auto serial = pour();
+    serial->step(steps);
+    const auto ref = byId(serial->particles());
+    std::vector<dem::DecompositionStats> stats(4);
+    std::map<std::int64_t, State> state;
+    std::mutex m;
+    dem::runInProcess(4,
+        [&](dem::Communicator& comm)
+        {
+            auto s = pour();
+            const dem::Bisection slabs = dem::Bisection::slabs(
+                2, {0.0, 0.06, 0.12}, s->simulation().domainMin, s->simulation().domainMax);
+            dem::DecomposedSystem d(comm, *s, slabs);
+            d.setRebalanceRatio(0); // the slabs kept
+            s.reset();
+            d.step(steps);
+            const dem::Particles all = d.gather();
+            std::lock_guard<std::mutex> lock(m);
+            stats[std::size_t(comm.rank())] = d.stats();
+            if (comm.rank() == 0)
+            {
+                state = byId(all);
+            }
+        });
+    const auto [dx, dv] = difference(state, ref);
+    std::printf("4 slabs: dx %.3g m, dv %.3g m/s; redistributions %ld, messages of the lowest slab %zu\n", dx, dv,
+        stats[0].redistributions, stats[0].redistributionMessages);
+    EXPECT_LE(dx, 1e-9 * 0.002);
+    ASSERT_GT(stats[0].redistributions, 10);
+    // the lowest slab's only near rank is the one above it
+    EXPECT_EQ(stats[0].redistributionMessages, std::size_t(stats[0].redistributions));
+    EXPECT_EQ(stats[3].redistributionMessages, std::size_t(stats[3].redistributions));
+    EXPECT_EQ(stats[1].redistributionMessages, std::size_t(2 * stats[1].redistributions));
 }
 
 // Every pair of particles closer than r_i + r_j + skin (but two frozen) is

@@ -116,6 +116,7 @@ struct DecompositionStats
     std::size_t ghosts = 0;
     long redistributions = 0;
     long localRebuilds = 0; ///< rebuilds that moved no particle between ranks
+    std::size_t redistributionMessages = 0; ///< messages to other ranks at redistributions
     long rebalances = 0;
     std::size_t bytesSent = 0;     ///< every message since the start
     std::size_t messagesSent = 0;  ///< non-empty messages to other ranks
@@ -223,6 +224,13 @@ private:
     /// Whether local particle i is to be sent to rank q as a ghost (within
     /// the reach and the slack).
     bool held(std::size_t i, int q) const;
+    /// The other ranks whose boxes a redistribution without a new division
+    /// may send to from this one (and receive from: symmetric).
+    std::vector<int> nearRanks() const;
+    /// A redistribution's messages out[r] to every rank r, received in
+    /// return (collective): point to point with the near ranks, unless
+    /// full or a message goes farther.
+    std::vector<std::vector<char>> exchangeNear(const std::vector<std::vector<char>>& out, bool full);
     /// This rank's own particles (their whole state) and, with histories,
     /// the contact histories of their pairs, as a message.
     void packOwn(bool histories, std::vector<char>& into) const;
