@@ -9,6 +9,7 @@
 #include "demLib/Error.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <numeric>
 #include <type_traits>
@@ -492,6 +493,17 @@ void DecomposedSystem::setUp(const System& serial)
     L.forcesValid_ = true;
     L.hook_ = hook_.get();
     exitsBefore_ = L.exits_.size();
+}
+
+void DecomposedSystem::setSlack(double skins)
+{
+    if (!(skins >= 0) || !std::isfinite(skins))
+    {
+        throw ParameterError("slack", "must be >= 0 skins, got " + fmt(skins));
+    }
+    slackSkins_ = skins;
+    fullRedistribution_ = true; // the ghosts chosen again with it, at the next step
+    pendingRedistribution_ = true;
 }
 
 double DecomposedSystem::slack() const

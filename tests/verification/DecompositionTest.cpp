@@ -84,7 +84,8 @@ struct DecomposedResult
     std::vector<dem::DecompositionStats> stats;
 };
 
-DecomposedResult runDecomposed(int n, long steps, const std::function<std::unique_ptr<dem::System>()>& scene)
+DecomposedResult runDecomposed(
+    int n, long steps, const std::function<std::unique_ptr<dem::System>()>& scene, double slackSkins = 0)
 {
     DecomposedResult result;
     result.stats.resize(static_cast<std::size_t>(n));
@@ -94,6 +95,10 @@ DecomposedResult runDecomposed(int n, long steps, const std::function<std::uniqu
         {
             auto serial = scene();
             dem::DecomposedSystem d(comm, *serial);
+            if (slackSkins > 0)
+            {
+                d.setSlack(slackSkins);
+            }
             serial.reset();
             d.step(steps);
             const dem::Particles all = d.gather();
@@ -157,9 +162,12 @@ TEST(Decomposition, TwoThreeAndFourSubdomainsFollowTheSerialRunWithinRoundOffGro
         vMax = std::max(vMax, s.v.norm());
     }
     const double d = 0.002; // the fines' diameter
-    for (int n : {2, 3, 4})
+    // 2, 3, 4 sub-domains, and 2 with a slack of two skins (an own particle
+    // that far outside its box before it changes owner; ghosts held as much
+    // farther)
+    for (const auto& [n, slack] : {std::pair{2, 0.0}, {3, 0.0}, {4, 0.0}, {2, 2.0}})
     {
-        const DecomposedResult r = runDecomposed(n, steps, [] { return pour(); });
+        const DecomposedResult r = runDecomposed(n, steps, [] { return pour(); }, slack);
         const auto [dx, dv] = difference(r.state, ref);
         std::size_t ghosts = 0;
         long rebuilds = 0;
@@ -170,9 +178,9 @@ TEST(Decomposition, TwoThreeAndFourSubdomainsFollowTheSerialRunWithinRoundOffGro
             rebuilds = std::max(rebuilds, s.redistributions);
             fewest = std::min(fewest, s.redistributionMessages);
         }
-        std::printf("%d sub-domains: dx %.3g m, dv %.3g m/s; %zu ghosts in all, %ld redistributions, a rank's "
-                    "fewest messages in them %zu\n",
-            n, dx, dv, ghosts, rebuilds, fewest);
+        std::printf("%d sub-domains, slack %g skins: dx %.3g m, dv %.3g m/s; %zu ghosts in all, %ld "
+                    "redistributions, a rank's fewest messages in them %zu\n",
+            n, slack, dx, dv, ghosts, rebuilds, fewest);
 
         EXPECT_GT(ghosts, 0u) << n << " sub-domains";
         EXPECT_EQ(r.exits, serial->exits().size()) << n << " sub-domains";

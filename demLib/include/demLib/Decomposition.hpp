@@ -165,6 +165,12 @@ public:
     /// Rebalance at a rebuild when the most loaded rank carries more than
     /// this times the mean (default 1.2; <= 0: never).
     void setRebalanceRatio(double ratio) { rebalanceRatio_ = ratio; }
+    /// How far, in skins, an own particle may go outside its box before it
+    /// changes owner; ghosts are sent as much farther than needed (default
+    /// 0: a dense bed's ghost layer is then as thin as it can be; a slack
+    /// makes fewer redistributions for more ghosts). Every particle is
+    /// sent again at the next step (collective then: every rank alike).
+    void setSlack(double skins);
     const DecompositionStats& stats() const { return stats_; }
     Communicator& communicator() const { return comm_; }
 
@@ -242,7 +248,7 @@ private:
     Bisection division_;
     double frozenWeight_ = 0.1;
     double rebalanceRatio_ = 1.2;
-    double slackSkins_ = 2; ///< the slack in skins
+    double slackSkins_ = 0; ///< the slack in skins
     double rMax_ = 0; ///< the largest radius of all particles
     std::unique_ptr<System> local_;
     // the messages of gatherInto, kept between calls (their memory reused)
