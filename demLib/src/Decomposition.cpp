@@ -306,6 +306,21 @@ namespace
 /// Every per-particle array of the state of particle i (the checkpoint's
 /// arrays: those of Particles, the position at the build, the frozen flag,
 /// the wall histories) appended to a message.
+/// v with the elements whose keep flag is set only (kept of them), in their order.
+template<class V>
+void keepMarked(V& v, const std::vector<char>& keep, std::size_t kept)
+{
+    std::size_t o = 0;
+    for (std::size_t i = 0; i < keep.size(); ++i)
+    {
+        if (keep[i])
+        {
+            v[o++] = v[i];
+        }
+    }
+    v.resize(kept);
+}
+
 template<class S>
 void packParticle(Writer& w, S& forEach, std::size_t i)
 {
@@ -1013,18 +1028,7 @@ void DecomposedSystem::redistribute()
                 newIndex[i] = long(m++);
             }
         }
-        const auto compact = [&](auto& v)
-        {
-            std::size_t o = 0;
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                if (stays[i])
-                {
-                    v[o++] = v[i];
-                }
-            }
-            v.resize(m);
-        };
+        const auto compact = [&](auto& v) { keepMarked(v, stays, m); };
         L.forEachStateArray(compact);
         L.forEachDerivedArray(compact);
         L.list_->renumber(newIndex, m);
@@ -1473,7 +1477,6 @@ void DecomposedSystem::packOwn(bool histories, std::vector<char>& mine) const
 
 void DecomposedSystem::assemble(System& s, const std::vector<std::vector<char>>& in, bool histories) const
 {
-    const System& L = *local_;
     s.forEachStateArray([](auto& v) { v.clear(); });
     s.forEachDerivedArray([](auto& v) { v.clear(); });
     std::vector<PairHistory> all;
@@ -1511,17 +1514,8 @@ void DecomposedSystem::assemble(System& s, const std::vector<std::vector<char>>&
             v.swap(copy);
         });
     s.resetDerivedArrays();
-    s.dt_ = L.dt_;
-    s.skin_ = L.skin_;
-    s.time_ = L.time_;
-    s.step_ = L.step_;
-    s.nextId_ = std::max(s.nextId_, L.nextId_);
-    s.particlesChanged_ = false;
-    s.accClean_ = false;
-    s.entriesValid_ = false;
     s.chooseThreads();
-    ++s.generation_;
-    s.list_->reset();
+    takeClock(s);
     if (histories)
     {
         s.rebuildNeighbours();
@@ -1555,6 +1549,27 @@ void DecomposedSystem::gatherInto(System& view, bool histories) const
     packOwn(histories, packed_);
     comm_.allGather(packed_, gathered_);
     assemble(view, gathered_, histories);
+    gatherCounters(view);
+}
+
+void DecomposedSystem::takeClock(System& view) const
+{
+    // this run's clock, step and skin; the list made again when read
+    const System& L = *local_;
+    view.dt_ = L.dt_;
+    view.skin_ = L.skin_;
+    view.time_ = L.time_;
+    view.step_ = L.step_;
+    view.nextId_ = std::max(view.nextId_, L.nextId_);
+    view.particlesChanged_ = false;
+    view.accClean_ = false;
+    view.entriesValid_ = false;
+    ++view.generation_;
+    view.list_->reset();
+}
+
+void DecomposedSystem::gatherCounters(System& view) const
+{
     view.exits_ = gatherExits();
     view.frozenForcesGathered_ = true;
     std::vector<double> counts{double(local_->stats_.activeContacts), double(local_->stats_.wallContacts)};
@@ -1624,45 +1639,16 @@ void DecomposedSystem::gatherMobileInto(System& view) const
     }
     if (kept < n)
     {
-        const auto compact = [&](auto& v)
-        {
-            std::size_t o = 0;
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                if (seen[i])
-                {
-                    v[o++] = v[i];
-                }
-            }
-            v.resize(kept);
-        };
-        view.forEachStateArray(compact);
+        view.forEachStateArray([&](auto& v) { keepMarked(v, seen, kept); });
         ++view.layout_;
     }
     view.removed_.clear();
     view.resetDerivedArrays();
     view.xAtBuild_ = view.p_.x;
-    view.dt_ = L.dt_;
-    view.skin_ = L.skin_;
-    view.time_ = L.time_;
-    view.step_ = L.step_;
-    view.nextId_ = std::max(view.nextId_, L.nextId_);
-    view.particlesChanged_ = false;
-    view.accClean_ = false;
-    view.entriesValid_ = false;
-    ++view.generation_;
-    view.list_->reset();
+    takeClock(view);
     view.refreshMobileIndex();
     view.forcesValid_ = true;
-    view.exits_ = gatherExits();
-    view.frozenForcesGathered_ = true;
-    std::vector<double> counts{double(L.stats_.activeContacts), double(L.stats_.wallContacts)};
-    comm_.sumOver(counts);
-    std::vector<double> builds{double(L.stats_.neighbourBuilds)};
-    comm_.maxOver(builds);
-    view.stats_.activeContacts = std::size_t(counts[0]);
-    view.stats_.wallContacts = std::size_t(counts[1]);
-    view.stats_.neighbourBuilds = long(builds[0]);
+    gatherCounters(view);
 }
 
 void DecomposedSystem::setExternalForces(const System& view)

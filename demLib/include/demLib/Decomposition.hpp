@@ -243,6 +243,10 @@ private:
     /// s made of the messages of packOwn: the particles in the order of
     /// the ids, this run's clock and step; with histories the list built.
     void assemble(System& s, const std::vector<std::vector<char>>& in, bool histories) const;
+    /// view's clock, step, skin and next id from this run, its list reset
+    void takeClock(System& view) const;
+    /// view's exits and contact counters from every rank (collective)
+    void gatherCounters(System& view) const;
 
     Communicator& comm_;
     Bisection division_;
