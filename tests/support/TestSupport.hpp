@@ -245,11 +245,12 @@ inline double hertzEnergy(double eStar, double rStar, double overlap)
 /// mu_r 0.5 mm, cn = ct = 0.3): packing 8-12 mm held by a sieve at z = 0,
 /// fines of 2 mm that leave through an exit plane at z = -0.02 m; no
 /// particles yet.
-inline std::unique_ptr<dem::System> sievedColumn(const dem::SimulationParams& sim)
+/// The glass column of radius 4 cm with a sieve at z = 0 that holds the
+/// group "packing" and an exit plane at z = -2 cm for exitGroups, for the
+/// groups given (the first one "packing").
+inline std::unique_ptr<dem::System> sievedColumnOf(const dem::SimulationParams& sim,
+    const std::vector<dem::GroupParams>& groups, const std::vector<std::string>& exitGroups)
 {
-    dem::GroupParams packing = group("packing", "glass", 0);
-    packing.diameterMin = 0.008;
-    packing.diameterMax = 0.012;
     dem::WallParams column;
     column.name = "column";
     column.type = dem::WallType::cylinder;
@@ -260,11 +261,24 @@ inline std::unique_ptr<dem::System> sievedColumn(const dem::SimulationParams& si
     dem::ExitParams exit;
     exit.enabled = true;
     exit.point = Vec3(0, 0, -0.02);
-    exit.groups = {"fines"};
+    exit.groups = exitGroups;
     return std::make_unique<dem::System>(sim,
-        std::vector<dem::MaterialParams>{material("glass", 1e7, 0.3, 2500, 0.4, 5e-4, 0.3)},
-        std::vector<dem::GroupParams>{packing, group("fines", "glass", 0.002)},
+        std::vector<dem::MaterialParams>{material("glass", 1e7, 0.3, 2500, 0.4, 5e-4, 0.3)}, groups,
         std::vector<dem::WallParams>{sieve, column}, exit);
+}
+
+/// The packing spheres of the sieved column: 8 to 12 mm.
+inline dem::GroupParams sievedColumnPacking()
+{
+    dem::GroupParams packing = group("packing", "glass", 0);
+    packing.diameterMin = 0.008;
+    packing.diameterMax = 0.012;
+    return packing;
+}
+
+inline std::unique_ptr<dem::System> sievedColumn(const dem::SimulationParams& sim)
+{
+    return sievedColumnOf(sim, {sievedColumnPacking(), group("fines", "glass", 0.002)}, {"fines"});
 }
 
 /// The chaotic pour of sievedColumn: 300 packing spheres falling at

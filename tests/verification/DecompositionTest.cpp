@@ -669,27 +669,12 @@ namespace
 
 std::unique_ptr<dem::System> frozenBedWithBeads()
 {
-    dem::GroupParams packing = demTest::group("packing", "glass", 0);
-    packing.diameterMin = 0.008;
-    packing.diameterMax = 0.012;
+    dem::GroupParams packing = demTest::sievedColumnPacking();
     packing.frozen = true;
-    dem::WallParams column;
-    column.name = "column";
-    column.type = dem::WallType::cylinder;
-    column.material = "glass";
-    column.radius = 0.04;
-    auto sieve = demTest::plane("sieve", "glass", Vec3::Zero(), Vec3(0, 0, 1));
-    sieve.groups = {"packing"};
-    dem::ExitParams exit;
-    exit.enabled = true;
-    exit.point = Vec3(0, 0, -0.02);
-    exit.groups = {"fines", "beads"};
-    auto s = std::make_unique<dem::System>(demTest::simulation(Vec3(0, 0, -9.81), 0, dem::RollingModel::epsd),
-        std::vector<dem::MaterialParams>{demTest::material("glass", 1e7, 0.3, 2500, 0.4, 5e-4, 0.3)},
-        std::vector<dem::GroupParams>{
-            packing, demTest::group("fines", "glass", 0.002), demTest::group("beads", "glass", 0.003),
+    auto s = demTest::sievedColumnOf(demTest::simulation(Vec3(0, 0, -9.81), 0, dem::RollingModel::epsd),
+        {packing, demTest::group("fines", "glass", 0.002), demTest::group("beads", "glass", 0.003),
             demTest::group("boulders", "glass", 0.024)},
-        std::vector<dem::WallParams>{sieve, column}, exit);
+        {"fines", "beads"});
     dem::InsertionParams ins;
     ins.group = "packing";
     ins.count = 200;
