@@ -46,15 +46,20 @@ detail::Evaluation System::prepareEvaluation(double kickHalf, bool advanceHistor
     // (the transposed entries of the rows before its own, its own, those of
     // the rows after), so the sums are the same bit for bit.
     e.direct = nThreads_ == 1;
+    // More threads on fixed shares: each thread sums its own particles as
+    // one thread would, in the same order (with the results of the higher
+    // threads' rows added after its own); only the particles that a lower
+    // thread's row holds as partners gather theirs.
+    e.split = !e.direct && splitSum_.size() == n && shareEntries_.size() == std::size_t(nThreads_) + 1;
     // The per-entry results are needed by the gather (two threads), and
     // after the step by a removal (exits) and the frozen particles' output
     // forces (refreshFrozenContactForces): kept when recorded; entries that
     // separated while they were not kept are cleared when they are again.
     e.record = record;
-    e.keep = record || !e.direct;
+    e.keep = record || !(e.direct || e.split);
     e.refresh = e.keep && !entriesValid_;
     e.driftNext = driftNext;
-    if (e.direct && !(accClean_ && accForce_.size() == n))
+    if ((e.direct || e.split) && !(accClean_ && accForce_.size() == n))
     {
         accForce_.assign(n, Vec3::Zero());
         accTorque_.assign(n, Vec3::Zero());
@@ -106,7 +111,7 @@ void System::evaluate(const detail::Evaluation& e, detail::EvaluationResult& r, 
     // more threads and a long list of rows: the rows in chunks from a
     // shared counter (a short one: each thread those of its particles)
     std::atomic<std::size_t>* const claim =
-        (nt > 1 && shareBounds_.size() != std::size_t(nt) + 1) ? &team.rows[parity].next : nullptr;
+        (nt > 1 && !e.split && shareBounds_.size() != std::size_t(nt) + 1) ? &team.rows[parity].next : nullptr;
     std::atomic<std::size_t>& otherRows = team.rows[1 - parity].next;
     parity = 1 - parity;
     detail::ThreadShare& mine = shares[std::size_t(t)];
@@ -207,7 +212,7 @@ bool System::computeForces(double kickHalf, bool advanceHistory, bool record, Dr
         }
     }
     const detail::EvaluationResult& r = team.result;
-    finishEvaluation(r, e.keep, e.direct);
+    finishEvaluation(r, e.keep, e.direct || e.split);
     if (next != nullptr)
     {
         *next = r.drift;

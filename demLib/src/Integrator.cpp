@@ -209,7 +209,7 @@ long System::teamSteps(long count, DriftFlags& flags, bool& moved)
             // every thread decides the same from its copies
             const bool last = s + 1 == count;
             e.record = last;
-            e.keep = last || !e.direct;
+            e.keep = last || !(e.direct || e.split);
             e.refresh = e.keep && !entriesValid;
             e.driftNext = !last;
             e.prepareNextWalls = !last;
@@ -235,7 +235,7 @@ long System::teamSteps(long count, DriftFlags& flags, bool& moved)
             }
         }
     }
-    finishEvaluation(team.result, team.kept, first.direct);
+    finishEvaluation(team.result, team.kept, first.direct || first.split);
     flags = team.result.drift;
     moved = team.result.drifted;
     return team.steps;

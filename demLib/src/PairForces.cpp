@@ -10,6 +10,7 @@
 #include "StepParts.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <omp.h>
 #include <type_traits>
 
@@ -26,14 +27,17 @@ struct PairOutputs
     Vec3* forceOnI;          ///< per entry (kept results)
     Vec3* torqueOnI;
     Vec3* torqueOnJ;
-    Vec3* forceSum; ///< per particle (one thread)
+    Vec3* forceSum; ///< per particle (one thread, or split)
     Vec3* torqueSum;
     const PairConstants* pairConstants;
+    const std::uint16_t* splitSum; ///< split: 1 + the thread that sums each particle
+    std::uint16_t me;              ///< split: 1 + this thread
 };
 
 /// The results of lanes [0, count) of an evaluated batch: for given
-/// (EPSD rolling, results kept per entry, sums per particle).
-template<bool withEpsd, bool keeping, bool summing>
+/// (EPSD rolling, results kept per entry, sums per particle, sums of
+/// this thread's particles only with the others' results kept).
+template<bool withEpsd, bool keeping, bool summing, bool split = false>
 void writeBack(const detail::ContactBatch& b, int count, double dt, const PairOutputs& out)
 {
     // locals: every store would otherwise reload the pointers
@@ -76,7 +80,32 @@ void writeBack(const detail::ContactBatch& b, int count, double dt, const PairOu
             tiOut[k] = ti;
             tjOut[k] = tj;
         }
-        if constexpr (summing)
+        if constexpr (split)
+        {
+            // this thread's own sums; a result another thread adds (its
+            // particle's or a gathered one) is kept for it
+            const std::size_t i = std::size_t(b.self[l]);
+            const std::size_t j = std::size_t(b.partner[l]);
+            const bool sumI = (b.invMi[l] != 0) & (out.splitSum[i] == out.me);
+            const bool sumJ = (b.invMj[l] != 0) & (out.splitSum[j] == out.me);
+            if (keeping || ((b.invMi[l] != 0) & !sumI) || ((b.invMj[l] != 0) & !sumJ))
+            {
+                fi[k] = f;
+                tiOut[k] = ti;
+                tjOut[k] = tj;
+            }
+            if (sumI)
+            {
+                af[i] += f;
+                at[i] += ti;
+            }
+            if (sumJ)
+            {
+                af[j] -= f;
+                at[j] += tj;
+            }
+        }
+        else if constexpr (summing)
         {
             // frozen particles (inverse mass 0) need no sum
             if (b.invMi[l] != 0)
@@ -97,13 +126,27 @@ void writeBack(const detail::ContactBatch& b, int count, double dt, const PairOu
 
 /// writeBack for the case at hand; the usual one (one thread, constant
 /// torque, between recorded steps) without the tests of the others.
-void writeBackBatch(
-    const detail::ContactBatch& b, int count, double dt, const PairOutputs& out, bool epsd, bool keep, bool direct)
+void writeBackBatch(const detail::ContactBatch& b, int count, double dt, const PairOutputs& out, bool epsd, bool keep,
+    bool direct, bool split)
 {
     using yes = std::true_type;
     using no = std::false_type;
     const auto run = [&](auto withEpsd, auto keeping, auto summing)
     { writeBack<decltype(withEpsd)::value, decltype(keeping)::value, decltype(summing)::value>(b, count, dt, out); };
+    if (split)
+    {
+        const auto runSplit = [&](auto withEpsd, auto keeping)
+        { writeBack<decltype(withEpsd)::value, decltype(keeping)::value, false, true>(b, count, dt, out); };
+        if (epsd)
+        {
+            keep ? runSplit(yes(), yes()) : runSplit(yes(), no());
+        }
+        else
+        {
+            keep ? runSplit(no(), yes()) : runSplit(no(), no());
+        }
+        return;
+    }
     if (!epsd && !keep && direct)
     {
         run(no(), no(), yes());
@@ -133,6 +176,7 @@ void System::pairPass(const detail::Evaluation& e, detail::ThreadShare& mine, st
     const bool keep = e.keep;
     const bool refresh = e.refresh;
     const bool direct = e.direct;
+    const bool split = e.split;
     const double suspectFraction = e.suspectFraction;
     const std::size_t materials = materials_.size();
     const bool single = materials == 1;
@@ -140,7 +184,7 @@ void System::pairPass(const detail::Evaluation& e, detail::ThreadShare& mine, st
     const bool epsd = sim_.rollingModel == RollingModel::epsd;
     NeighbourList& L = *list_;
     const PairOutputs out{L.hist.data(), L.forceI.data(), L.torqueI.data(), L.torqueJ.data(), accForce_.data(),
-        accTorque_.data(), pairConstants_.data()};
+        accTorque_.data(), pairConstants_.data(), splitSum_.data(), std::uint16_t(1 + omp_get_thread_num())};
     // The arrays through local pointers, shared by the threads: stores into
     // the batch and the flags (char) would otherwise make the compiler
     // reload every vector's data pointer after each store.
@@ -179,7 +223,7 @@ void System::pairPass(const detail::Evaluation& e, detail::ThreadShare& mine, st
         const auto flush = [&]()
         {
             mySuspect = detail::contactKernel(b, count, dt, constantTorque, suspectFraction) || mySuspect;
-            writeBackBatch(b, count, dt, out, epsd, keep, direct);
+            writeBackBatch(b, count, dt, out, epsd, keep, direct, split);
             myContacts += std::size_t(count);
             count = 0;
         };
@@ -202,19 +246,10 @@ void System::pairPass(const detail::Evaluation& e, detail::ThreadShare& mine, st
         }
         else if (nt > 1)
         {
-            const int t = omp_get_thread_num();
-            const std::size_t n = p_.size();
-            const std::size_t nm = mobile_.size();
-            const bool all = nm == n;
-            const auto firstOf = [&](int q)
-            {
-                std::size_t k0, k1;
-                threadShare(q, nt, k0, k1);
-                const std::size_t i = k0 < nm ? (all ? k0 : mobile_[k0]) : n;
-                return std::size_t(std::lower_bound(rows, rows + nRows, i) - rows);
-            };
-            r0 = t == 0 ? 0 : firstOf(t);
-            r1 = t + 1 == nt ? nRows : firstOf(t + 1);
+            // the rows of the particles from pairFirst_[t] to pairFirst_[t + 1]
+            const std::size_t t = std::size_t(omp_get_thread_num());
+            r0 = std::size_t(std::lower_bound(rows, rows + nRows, pairFirst_[t]) - rows);
+            r1 = std::size_t(std::lower_bound(rows, rows + nRows, pairFirst_[t + 1]) - rows);
         }
         while (r0 < r1)
         {
@@ -359,24 +394,44 @@ void System::worstPairOverlap(double& worstRatio, long& worstEntry) const
 
 void System::gatherPairForces(std::size_t i, Vec3& f, Vec3& t) const
 {
-    // the order in which one thread adds them as it goes through the entries
+    // the order in which one thread adds them as it goes through the
+    // entries; the pairs apart at the evaluation are not added (one thread
+    // does not add them; their results need not have been kept)
     const NeighbourList& L = *list_;
+    const char* const touching = L.touching.data();
     for (std::size_t q = L.tStart[i]; q < L.tSplit[i]; ++q)
     {
         const std::size_t k = L.tEntry[q];
-        f -= L.forceI[k];
-        t += L.torqueJ[k];
+        if (touching[k] != 0)
+        {
+            f -= L.forceI[k];
+            t += L.torqueJ[k];
+        }
     }
     for (std::size_t k = L.start[i]; k < L.start[i + 1]; ++k)
     {
-        f += L.forceI[k];
-        t += L.torqueI[k];
+        if (touching[k] != 0)
+        {
+            f += L.forceI[k];
+            t += L.torqueI[k];
+        }
     }
+    addLaterPairForces(i, 0, f, t);
+}
+
+void System::addLaterPairForces(std::size_t i, std::size_t kFrom, Vec3& f, Vec3& t) const
+{
+    // the entries of the rows after i's (ascending), from entry kFrom on
+    const NeighbourList& L = *list_;
+    const char* const touching = L.touching.data();
     for (std::size_t q = L.tSplit[i]; q < L.tStart[i + 1]; ++q)
     {
         const std::size_t k = L.tEntry[q];
-        f -= L.forceI[k];
-        t += L.torqueJ[k];
+        if ((k >= kFrom) & (touching[k] != 0))
+        {
+            f -= L.forceI[k];
+            t += L.torqueJ[k];
+        }
     }
 }
 

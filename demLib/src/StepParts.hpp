@@ -122,6 +122,10 @@ struct Evaluation
     double dt = 0;       ///< the step of the contact springs (0: a refresh)
     double kickHalf = 0; ///< the closing half kick (0: forces only)
     bool direct = false; ///< one thread: the sums per particle as the results come
+    /// more threads on fixed shares of the particles (System::splitSum_):
+    /// each thread sums its particles' pairs as the results come, those
+    /// with a partner in a lower thread's rows gather theirs after
+    bool split = false;
     bool keep = false;   ///< the per-entry results kept
     bool refresh = false; ///< the entries of pairs apart cleared
     bool record = false;  ///< the contact forces written (and the results kept)

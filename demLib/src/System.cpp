@@ -247,32 +247,38 @@ void System::refreshMobileIndex()
 
 void System::makeThreadShares()
 {
-    // Work of a mobile particle, in about a sixth of a contact's: its
-    // closing pass, its walls within reach, the entries of its row and of
-    // the rows of the frozen particles up to the next mobile one (the pair
-    // pass takes them with it), the entries whose partner it is (the
-    // gather).
     shareBounds_.clear();
+    pairFirst_.clear();
+    shareEntries_.clear();
+    splitSum_.clear();
     const int nt = nThreads_;
     const std::size_t nm = mobile_.size();
     const std::size_t n = p_.size();
     const NeighbourList& L = *list_;
     // Only for a short list of rows (the fines of a frozen bed): with two
     // chunks or more of rows per thread the pair pass's dynamic schedule
-    // evens out the threads better than these estimates (measured on the
-    // mobile beds), with fewer it cannot, and only moves the rows, with the
-    // state of their particles, between the cores from step to step.
+    // evens out the threads better than fixed shares (measured on the
+    // mobile beds: a core of the shared machine slowed by others' work
+    // leaves its partner waiting at every step), with fewer it cannot, and
+    // only moves the rows, with the state of their particles, between the
+    // cores from step to step.
     if (nt <= 1 || L.start.size() != n + 1 || pairRows_.size() > 2 * pairChunk * std::size_t(nt))
     {
         return;
     }
     list_->ensureTransposed();
     const bool all = nm == n;
+    const std::size_t entries = L.start[n];
+    // Each thread the same share of the mobile particles in every pass,
+    // cut at equal work, so that a particle's state stays on one core.
+    // Work of a mobile particle, in about a sixth of a contact's: its
+    // closing pass, its walls within reach, the entries of its row and of
+    // the rows of the frozen particles up to the next mobile one (the pair
+    // pass takes them with it), the entries whose partner it is (a gather).
     std::vector<std::size_t>& w = shareWork_;
     w.assign(nm + 1, 0);
     for (std::size_t k = 0; k < nm; ++k)
     {
-        // its row and those of the frozen particles up to the next mobile one
         const std::size_t i = all ? k : mobile_[k];
         const std::size_t first = k == 0 ? 0 : i;
         const std::size_t next = k + 1 < nm ? (all ? k + 1 : mobile_[k + 1]) : n;
@@ -283,12 +289,39 @@ void System::makeThreadShares()
     }
     shareBounds_.assign(std::size_t(nt) + 1, nm);
     shareBounds_[0] = 0;
+    pairFirst_.assign(std::size_t(nt) + 1, n);
+    pairFirst_[0] = 0;
     for (int t = 1; t < nt; ++t)
     {
         const std::size_t target = w[nm] * std::size_t(t) / std::size_t(nt);
-        shareBounds_[std::size_t(t)] = std::size_t(std::lower_bound(w.begin(), w.end(), target) - w.begin());
-        shareBounds_[std::size_t(t)] =
-            std::min(nm, std::max(shareBounds_[std::size_t(t)], shareBounds_[std::size_t(t) - 1]));
+        std::size_t& b = shareBounds_[std::size_t(t)];
+        b = std::size_t(std::lower_bound(w.begin(), w.end(), target) - w.begin());
+        b = std::min(nm, std::max(b, shareBounds_[std::size_t(t) - 1]));
+        // its rows: from the first particle of its share on
+        pairFirst_[std::size_t(t)] = b < nm ? (all ? b : mobile_[b]) : n;
+    }
+    // Thread t's rows are those of the particles from pairFirst_[t] on. A
+    // mobile particle is summed by its rows' thread as the results come
+    // when no row of a lower thread holds it as a partner (its first
+    // transposed entry is in its thread's rows or later): the sum then has
+    // the order of one thread, the results of the higher threads' rows
+    // added last. Else it gathers its results after the pair pass.
+    shareEntries_.assign(std::size_t(nt) + 1, entries);
+    for (int t = 0; t < nt; ++t)
+    {
+        shareEntries_[std::size_t(t)] = L.start[pairFirst_[std::size_t(t)]];
+    }
+    splitSum_.assign(n, 0);
+    std::size_t t = 0;
+    for (std::size_t k = 0; k < nm; ++k)
+    {
+        const std::size_t i = all ? k : mobile_[k];
+        while (i >= pairFirst_[t + 1])
+        {
+            ++t;
+        }
+        const bool lowerRow = L.tStart[i] < L.tSplit[i] && L.tEntry[L.tStart[i]] < shareEntries_[t];
+        splitSum_[i] = lowerRow ? 0 : std::uint16_t(1 + t);
     }
 }
 
@@ -419,6 +452,9 @@ std::size_t System::memoryBytes() const
     add(idIndex_);
     add(shareBounds_);
     add(shareWork_);
+    add(pairFirst_);
+    add(shareEntries_);
+    add(splitSum_);
     add(moving_);
     add(idSorted_);
     add(sortVec_);

@@ -314,6 +314,8 @@ void System::closingPass(const detail::Evaluation& e, bool drift, detail::Thread
     Vec3* const forceSum = accForce_.data();
     Vec3* const torqueSum = accTorque_.data();
     const bool direct = e.direct;
+    const bool split = e.split;
+    const std::uint16_t* const splitSum = splitSum_.data();
     const bool weightOnly = std::all_of(groups_.begin(), groups_.end(),
         [](const GroupParams& g) { return g.bodyForce == Vec3::Zero() && g.weightFraction == 0; });
     const ClosingPass closingTemplate{kickDrift(), p_.force.data(), p_.torque.data(), p_.contactForce.data(), p_.x.data(),
@@ -340,15 +342,22 @@ void System::closingPass(const detail::Evaluation& e, bool drift, detail::Thread
             const std::size_t i = index(k);
             Vec3 f = Vec3::Zero();
             Vec3 t = Vec3::Zero();
-            if (direct)
+            if (direct || (split && splitSum[i] != 0))
             {
                 // read and cleared for the next evaluation
                 f = forceSum[i];
                 t = torqueSum[i];
                 forceSum[i].setZero();
                 torqueSum[i].setZero();
+                if (split)
+                {
+                    // the results of the rows of the threads after the one
+                    // that summed it come after (the closing pass's shares
+                    // need not be the pair pass's)
+                    addLaterPairForces(i, shareEntries_[splitSum[i]], f, t);
+                }
             }
-            if (!direct)
+            else
             {
                 gatherPairForces(i, f, t);
             }

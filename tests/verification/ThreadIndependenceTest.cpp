@@ -138,3 +138,58 @@ TEST(MeasuredThreads, TimedChoiceFollowsOneThreadBitForBit)
     given->step(10);
     EXPECT_EQ(given->threadTuner(), nullptr);
 }
+
+// Fines thrown into a frozen bed (the percolation the study runs): a short
+// list of rows, so each thread takes a fixed share of the fines and sums
+// their pair forces as they come, and the fines that a lower thread's row
+// holds as partners gather theirs after the pair pass. Two and three
+// threads (more threads than the 2 cores of a test machine only slow the
+// run) follow one thread bit for bit, with fines leaving through the exit.
+TEST_P(ThreadIndependence, FinesInAFrozenBedOnTwoAndThreeThreadsFollowOneThreadBitForBit)
+{
+    const auto model = dem::rollingModelFromName(GetParam(), "rollingModel");
+    const auto bed = [&](int threads)
+    {
+        auto sim = demTest::simulation(Vec3(0, 0, -9.81), 0, model);
+        sim.threads = threads;
+        dem::GroupParams packing = demTest::sievedColumnPacking();
+        packing.frozen = true;
+        auto s = demTest::sievedColumnOf(sim, {packing, demTest::group("fines", "glass", 0.002)}, {"fines"});
+        dem::InsertionParams ins;
+        ins.group = "packing";
+        ins.count = 200;
+        ins.seed = 31;
+        ins.region.radius = 0.04;
+        ins.region.centre = Vec3(0, 0, 0.05);
+        ins.region.height = 0.1;
+        s->insertRandom(ins);
+        ins.group = "fines";
+        ins.count = 300;
+        ins.seed = 32;
+        ins.velocity = Vec3(0, 0, -0.5);
+        s->insertRandom(ins); // among the spheres, thrown down
+        ins.count = 40;
+        ins.seed = 33;
+        ins.region.centre = Vec3(0, 0, -0.01);
+        ins.region.height = 0.018;
+        ins.velocity = Vec3(0, 0, -1.0);
+        s->insertRandom(ins); // below the sieve, leaving
+        return s;
+    };
+    auto one = bed(1);
+    const long steps = 20000;
+    one->step(steps);
+    // fines resting on the spheres and on each other at the end
+    ASSERT_GT(one->stats().activeContacts, 40u) << "a real test needs contacts";
+    ASSERT_GT(one->exits().size(), 0u);
+    for (int threads : {2, 3})
+    {
+        SCOPED_TRACE(threads);
+        auto more = bed(threads);
+        EXPECT_EQ(more->threads(), threads);
+        more->step(steps / 2);
+        more->step(steps - steps / 2); // a recorded step between
+        ASSERT_EQ(one->exits().size(), more->exits().size());
+        expectSameBits(*one, *more);
+    }
+}

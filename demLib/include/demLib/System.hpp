@@ -322,6 +322,9 @@ private:
     /// Sum of the pair forces and torques on particle i from the per-entry
     /// arrays, added to f and t.
     void gatherPairForces(std::size_t i, Vec3& f, Vec3& t) const;
+    /// Particle i's results (f, t) of the pairs in the rows after its own
+    /// from entry kFrom on, added in their order (to its sum so far).
+    void addLaterPairForces(std::size_t i, std::size_t kFrom, Vec3& f, Vec3& t) const;
     /// Largest overlap / smaller radius of the pairs in contact and its entry.
     void worstPairOverlap(double& worstRatio, long& worstEntry) const;
     /// The walls each particle can touch before the next rebuild (from
@@ -356,6 +359,16 @@ private:
     static constexpr std::size_t pairChunk = 256;
     std::vector<std::size_t> shareBounds_;
     std::vector<std::size_t> shareWork_; ///< makeThreadShares' prefix of the work
+    /// With the shares of several threads: for each particle, 1 + the
+    /// thread that sums its pair forces as they come (the one whose rows
+    /// hold it, when no lower thread's row holds it as a partner), else 0
+    /// (gathered from the per-entry results after the pair pass; frozen
+    /// particles need no sum). The sums keep the order of one thread.
+    std::vector<std::uint16_t> splitSum_;
+    /// With several threads: the first particle of each thread's rows in
+    /// the pair pass, and n; the first entry of those rows, and the end.
+    std::vector<std::size_t> pairFirst_;
+    std::vector<std::size_t> shareEntries_;
     /// nThreads_ from SimulationParams::threads, or with 0 from tuner_
     /// (made when there is a choice) or one.
     void chooseThreads();
