@@ -259,6 +259,33 @@ struct ClosingPass
         velocity[i] = v;
         spin[i] = w;
     }
+
+    /// The usual case of operator() (the weight and the external force
+    /// only, not recorded, the next step's drift, whose half kick is the
+    /// closing one's): each factor of the two half kicks computed once
+    /// (the same products, so the same bits).
+    [[gnu::always_inline]] inline void closeAndDrift(
+        std::size_t i, const Vec3& f, const Vec3& t, int& bad, int& need, int& leaving) const
+    {
+        const Vec3 fTotal = f + mass[i] * gravity + externalForce[i];
+        force[i] = fTotal;
+        torque[i] = t;
+        const double kv = kickHalf * invMass[i];
+        const double kw = kickHalf * kickDrift.II[i];
+        const Vec3 v = (velocity[i] + kv * fTotal) + kv * fTotal;
+        const Vec3 w = (spin[i] + kw * t) + kw * t;
+        const Vec3 x = position[i] + kickDrift.dt * v;
+        const double ws = (w.x() + w.y()) + w.z();
+        const double moved2 = (x - kickDrift.XB[i]).squaredNorm() + 0.0 * ws;
+        need |= int(!(moved2 <= kickDrift.lim2));
+        if (kickDrift.GN[i])
+        {
+            kickDrift.exact(i, x, v, w, bad, leaving);
+        }
+        position[i] = x;
+        velocity[i] = v;
+        spin[i] = w;
+    }
 };
 
 } // namespace
@@ -327,6 +354,41 @@ void System::closingPass(const detail::Evaluation& e, bool drift, detail::Thread
     // the same static partition of the mobile particles as the wall pass;
     // frozen particles need no force (refreshFrozenContactForces), their
     // sums stay zero
+    // one thread, the usual step: the sums read and cleared, the closing
+    // kick and the next drift in one
+    const bool usual = direct && weightOnly && drift && !e.record && e.kickHalf == closingTemplate.kickDrift.half;
+    const auto usualLoop = [&](auto index)
+    {
+        const ClosingPass closing = closingTemplate;
+        int bad = 0;
+        int need = 0;
+        int leaving = 0;
+        const std::size_t nm1 = mobile_.size();
+        for (std::size_t k = 0; k < nm1; ++k)
+        {
+            const std::size_t i = index(k);
+            const Vec3 f = forceSum[i];
+            const Vec3 t = torqueSum[i];
+            forceSum[i].setZero();
+            torqueSum[i].setZero();
+            closing.closeAndDrift(i, f, t, bad, need, leaving);
+        }
+        mine.drift.bad = bad;
+        mine.drift.need = need;
+        mine.drift.leaving = leaving;
+    };
+    if (usual)
+    {
+        if (mobile != nullptr)
+        {
+            usualLoop([mobile](std::size_t k) { return mobile[k]; });
+        }
+        else
+        {
+            usualLoop([](std::size_t k) { return k; });
+        }
+        return;
+    }
     const auto loop = [&](auto index)
     {
         ClosingPass closing = closingTemplate; // in registers (not re-read after each store)
