@@ -11,6 +11,7 @@
 #include "WallGeometry.hpp"
 
 #include <algorithm>
+#include <type_traits>
 #include <omp.h>
 
 namespace dem
@@ -260,14 +261,25 @@ struct ClosingPass
         spin[i] = w;
     }
 
-    /// The usual case of operator() (the weight and the external force
-    /// only, not recorded, the next step's drift, whose half kick is the
-    /// closing one's): each factor of the two half kicks computed once
-    /// (the same products, so the same bits).
+    /// The usual case of operator() (not recorded, the next step's drift,
+    /// whose half kick is the closing one's; weightOnly as its member):
+    /// each factor of the two half kicks computed once (the same products,
+    /// so the same bits).
+    template<bool weightOnlyHere>
     [[gnu::always_inline]] inline void closeAndDrift(
         std::size_t i, const Vec3& f, const Vec3& t, int& bad, int& need, int& leaving) const
     {
-        const Vec3 fTotal = f + mass[i] * gravity + externalForce[i];
+        const double mi = mass[i];
+        Vec3 fTotal;
+        if constexpr (weightOnlyHere)
+        {
+            fTotal = f + mi * gravity + externalForce[i];
+        }
+        else
+        {
+            const GroupParams& grp = groups[std::size_t(group[i])];
+            fTotal = f + mi * gravity + grp.bodyForce - grp.weightFraction * mi * gravity + externalForce[i];
+        }
         force[i] = fTotal;
         torque[i] = t;
         const double kv = kickHalf * invMass[i];
@@ -356,8 +368,8 @@ void System::closingPass(const detail::Evaluation& e, bool drift, detail::Thread
     // sums stay zero
     // one thread, the usual step: the sums read and cleared, the closing
     // kick and the next drift in one
-    const bool usual = direct && weightOnly && drift && !e.record && e.kickHalf == closingTemplate.kickDrift.half;
-    const auto usualLoop = [&](auto index)
+    const bool usual = direct && drift && !e.record && e.kickHalf == closingTemplate.kickDrift.half;
+    const auto usualLoop = [&](auto index, auto weightOnlyHere)
     {
         const ClosingPass closing = closingTemplate;
         int bad = 0;
@@ -371,7 +383,7 @@ void System::closingPass(const detail::Evaluation& e, bool drift, detail::Thread
             const Vec3 t = torqueSum[i];
             forceSum[i].setZero();
             torqueSum[i].setZero();
-            closing.closeAndDrift(i, f, t, bad, need, leaving);
+            closing.closeAndDrift<decltype(weightOnlyHere)::value>(i, f, t, bad, need, leaving);
         }
         mine.drift.bad = bad;
         mine.drift.need = need;
@@ -379,13 +391,15 @@ void System::closingPass(const detail::Evaluation& e, bool drift, detail::Thread
     };
     if (usual)
     {
-        if (mobile != nullptr)
+        const auto listed = [mobile](std::size_t k) { return mobile[k]; };
+        const auto all = [](std::size_t k) { return k; };
+        if (weightOnly)
         {
-            usualLoop([mobile](std::size_t k) { return mobile[k]; });
+            mobile != nullptr ? usualLoop(listed, std::true_type()) : usualLoop(all, std::true_type());
         }
         else
         {
-            usualLoop([](std::size_t k) { return k; });
+            mobile != nullptr ? usualLoop(listed, std::false_type()) : usualLoop(all, std::false_type());
         }
         return;
     }
