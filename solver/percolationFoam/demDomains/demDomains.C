@@ -140,9 +140,17 @@ void Foam::demDomains::report() const
             << " particles, " << label(v[1]) << " ghosts, "
             << label(v[4]) << " redistributions, " << label(v[6])
             << " rebuilds in place, " << label(v[5])
-            << " rebalances; " << v[2]/1e6 << " MB sent, "
-            << label(v[3]) << " bytes in the last step's ghost exchange"
-            << nl;
+            << " rebalances; " << v[2]/1e6 << " MB sent, ";
+        if (v[3] > 0)
+        {
+            Info<< label(v[3]) << " bytes in the last step's ghost exchange";
+        }
+        else
+        {
+            // the frozen ghosts are not sent: nothing to exchange
+            Info<< "no moving ghost in the last step";
+        }
+        Info<< nl;
     }
     Info<< endl;
 }
