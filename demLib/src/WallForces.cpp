@@ -7,6 +7,7 @@
 
 #include "ContactKernel.hpp"
 #include "NeighbourList.hpp"
+#include "PairGather.hpp"
 #include "StepParts.hpp"
 #include "WallGeometry.hpp"
 
