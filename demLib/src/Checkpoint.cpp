@@ -338,6 +338,10 @@ void System::readCheckpoint(const std::string& path)
         throw CheckpointDamaged(path + ": corrupt checkpoint (array sizes or neighbour indices do not fit together)");
     }
     list_->finishRestore();
+    // another particle set: the mobile index and the rows with entries
+    // made from it before the walls within reach and the threads' shares
+    ++generation_;
+    refreshMobileIndex();
     nearGeneration_ = ~std::uint64_t(0); // every particle's walls and guards from the restored state
     updateWallNear(false);
     stats_.neighbourPairs = list_->size();
@@ -349,7 +353,6 @@ void System::readCheckpoint(const std::string& path)
     // or a group frozen, before the next step, rebuilds on the next step
     particlesChanged_ = changed != 0 || !(dt_ > 0);
     forcesValid_ = valid != 0;
-    ++generation_;
 }
 
 } // namespace dem

@@ -46,6 +46,10 @@ detail::Evaluation System::prepareEvaluation(double kickHalf, bool advanceHistor
     // (the transposed entries of the rows before its own, its own, those of
     // the rows after), so the sums are the same bit for bit.
     e.direct = nThreads_ == 1;
+    if (pairRowsOf_ != n || mobileOf_ != n)
+    {
+        refreshMobileIndex(); // particles added or removed since (a safety net: they rebuild first)
+    }
     // More threads on fixed shares: each thread sums its own particles as
     // one thread would, in the same order (with the results of the higher
     // threads' rows added after its own); only the particles that a lower
@@ -70,10 +74,6 @@ detail::Evaluation System::prepareEvaluation(double kickHalf, bool advanceHistor
     if (L.batches.size() < std::size_t(nThreads_))
     {
         L.batches.resize(std::size_t(nThreads_));
-    }
-    if (pairRowsOf_ != n || mobileOf_ != n)
-    {
-        refreshMobileIndex(); // particles added or removed since (a safety net: they rebuild first)
     }
     if (!e.direct)
     {
@@ -111,7 +111,7 @@ void System::evaluate(const detail::Evaluation& e, detail::EvaluationResult& r, 
     // more threads and a long list of rows: the rows in chunks from a
     // shared counter (a short one: each thread those of its particles)
     std::atomic<std::size_t>* const claim =
-        (nt > 1 && !e.split && shareBounds_.size() != std::size_t(nt) + 1) ? &team.rows[parity].next : nullptr;
+        (nt > 1 && !e.split) ? &team.rows[parity].next : nullptr;
     std::atomic<std::size_t>& otherRows = team.rows[1 - parity].next;
     parity = 1 - parity;
     detail::ThreadShare& mine = shares[std::size_t(t)];

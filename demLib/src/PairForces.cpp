@@ -184,7 +184,7 @@ void System::pairPass(const detail::Evaluation& e, detail::ThreadShare& mine, st
     const bool constantTorque = sim_.rollingModel == RollingModel::constantTorque;
     const bool epsd = sim_.rollingModel == RollingModel::epsd;
     NeighbourList& L = *list_;
-    const PairOutputs out{L.hist.data(), L.forceI.data(), L.torqueI.data(), L.torqueJ.data(), accForce_.data(),
+    PairOutputs out{L.hist.data(), L.forceI.data(), L.torqueI.data(), L.torqueJ.data(), accForce_.data(),
         accTorque_.data(), pairConstants_.data(), splitSum_.data(), std::uint16_t(1 + omp_get_thread_num())};
     // The arrays through local pointers, shared by the threads: stores into
     // the batch and the flags (char) would otherwise make the compiler
@@ -231,28 +231,40 @@ void System::pairPass(const detail::Evaluation& e, detail::ThreadShare& mine, st
         // the rows with entries, ascending (a frozen packing's rows are
         // mostly empty: the pairs of two frozen particles are not listed).
         // With more threads: a long list in chunks handed out from a shared
-        // counter (claim); a short one (the thread shares made for it,
-        // makeThreadShares) each thread the rows of the particles from the
-        // first of its share of the mobile ones to the first of the next
-        // thread's, so that the closing pass reads and writes in the same
-        // thread what this pass read (a particle's state and its entries
-        // stay on one core)
-        const int nt = omp_get_num_threads();
+        // counter (claim); a short one (split: the thread shares made for
+        // it, makeThreadShares) each thread the rows of the particles from
+        // the first of its share of the mobile ones to the first of the
+        // next share's, so that the closing pass reads and writes in the
+        // same thread what this pass read (a particle's state and its
+        // entries stay on one core). A team smaller than the shares (an
+        // OpenMP thread limit, a nested region) takes them in turn: share
+        // q by thread q mod the team's size, its particles summed as share
+        // q's.
+        const std::size_t nt = std::size_t(omp_get_num_threads());
+        const std::size_t shares = split ? pairFirst_.size() - 1 : 0;
+        std::size_t share = std::size_t(omp_get_thread_num());
         std::size_t r0 = 0;
         std::size_t r1 = nRows;
+        const auto rowsOfShare = [&](std::size_t q)
+        {
+            r0 = std::size_t(std::lower_bound(rows, rows + nRows, pairFirst_[q]) - rows);
+            r1 = std::size_t(std::lower_bound(rows, rows + nRows, pairFirst_[q + 1]) - rows);
+            out.me = std::uint16_t(1 + q);
+        };
         if (claim != nullptr)
         {
             r0 = std::min(nRows, claim->fetch_add(pairChunk, std::memory_order_relaxed));
             r1 = std::min(nRows, r0 + pairChunk);
         }
-        else if (nt > 1)
+        else if (split)
         {
-            // the rows of the particles from pairFirst_[t] to pairFirst_[t + 1]
-            const std::size_t t = std::size_t(omp_get_thread_num());
-            r0 = std::size_t(std::lower_bound(rows, rows + nRows, pairFirst_[t]) - rows);
-            r1 = std::size_t(std::lower_bound(rows, rows + nRows, pairFirst_[t + 1]) - rows);
+            r0 = r1 = 0;
+            if (share < shares)
+            {
+                rowsOfShare(share);
+            }
         }
-        while (r0 < r1)
+        for (;;)
         {
             for (std::size_t r = r0; r < r1; ++r)
             {
@@ -346,12 +358,27 @@ void System::pairPass(const detail::Evaluation& e, detail::ThreadShare& mine, st
                     }
                 }
             }
-            if (claim == nullptr)
+            if (claim != nullptr)
             {
-                break;
+                r0 = std::min(nRows, claim->fetch_add(pairChunk, std::memory_order_relaxed));
+                r1 = std::min(nRows, r0 + pairChunk);
+                if (r0 < r1)
+                {
+                    continue;
+                }
             }
-            r0 = std::min(nRows, claim->fetch_add(pairChunk, std::memory_order_relaxed));
-            r1 = std::min(nRows, r0 + pairChunk);
+            else if (split && share + nt < shares)
+            {
+                // the batch written back as this share's before the next
+                share += nt;
+                if (count > 0)
+                {
+                    flush();
+                }
+                rowsOfShare(share);
+                continue;
+            }
+            break;
         }
         if (count > 0)
         {

@@ -262,7 +262,9 @@ void System::makeThreadShares()
     // leaves its partner waiting at every step), with fewer it cannot, and
     // only moves the rows, with the state of their particles, between the
     // cores from step to step.
-    if (nt <= 1 || L.start.size() != n + 1 || pairRows_.size() > 2 * pairChunk * std::size_t(nt))
+    // (and only for the particles at hand: a restored checkpoint remakes
+    // the walls within reach before the mobile index)
+    if (nt <= 1 || L.start.size() != n + 1 || mobileOf_ != n || pairRows_.size() > 2 * pairChunk * std::size_t(nt))
     {
         return;
     }

@@ -128,6 +128,32 @@ TEST_P(RestartEqualsContinuation, BitForBit)
 INSTANTIATE_TEST_SUITE_P(RollingModels, RestartEqualsContinuation, ::testing::Values("constantTorque", "epsd"),
     [](const auto& info) { return info.param; });
 
+// A checkpoint read into a System that has run already, with more particles
+// than the checkpoint holds (before the fines left), on two threads: the
+// restored run is the continuation, bit for bit (its mobile index, rows and
+// the threads' shares made from the restored particles, not the old ones).
+TEST(RestartEqualsContinuation, IntoASystemThatHasRunOnTwoThreads)
+{
+    Case c = settlingPack(dem::RollingModel::constantTorque);
+    c.sim.threads = 2;
+    auto run = c.build();
+    fill(*run);
+    const long n = 8000, m = 3000;
+    run->step(n);
+    const std::string path = ::testing::TempDir() + "restartTestUsed.bin";
+    run->writeCheckpoint(path);
+    run->step(m);
+
+    auto used = c.build();
+    fill(*used);
+    used->step(20);
+    ASSERT_GT(used->particles().size(), run->particles().size() + m / 1000) << "the checkpoint holds fewer";
+    used->readCheckpoint(path);
+    used->step(m);
+    expectSameState(*run, *used);
+    std::remove(path.c_str());
+}
+
 namespace
 {
 

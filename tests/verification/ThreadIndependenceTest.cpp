@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <memory>
 #include <omp.h>
+#include <string>
 
 namespace
 {
@@ -145,37 +146,46 @@ TEST(MeasuredThreads, TimedChoiceFollowsOneThreadBitForBit)
 // holds as partners gather theirs after the pair pass. Two and three
 // threads (more threads than the 2 cores of a test machine only slow the
 // run) follow one thread bit for bit, with fines leaving through the exit.
+namespace
+{
+
+/// 200 frozen spheres of the sieved column, 300 fines thrown into them at
+/// 0.5 m/s and 40 below the sieve leaving through the exit plane.
+std::unique_ptr<dem::System> finesInAFrozenBed(int threads, dem::RollingModel model)
+{
+    auto sim = demTest::simulation(Vec3(0, 0, -9.81), 0, model);
+    sim.threads = threads;
+    dem::GroupParams packing = demTest::sievedColumnPacking();
+    packing.frozen = true;
+    auto s = demTest::sievedColumnOf(sim, {packing, demTest::group("fines", "glass", 0.002)}, {"fines"});
+    dem::InsertionParams ins;
+    ins.group = "packing";
+    ins.count = 200;
+    ins.seed = 31;
+    ins.region.radius = 0.04;
+    ins.region.centre = Vec3(0, 0, 0.05);
+    ins.region.height = 0.1;
+    s->insertRandom(ins);
+    ins.group = "fines";
+    ins.count = 300;
+    ins.seed = 32;
+    ins.velocity = Vec3(0, 0, -0.5);
+    s->insertRandom(ins); // among the spheres, thrown down
+    ins.count = 40;
+    ins.seed = 33;
+    ins.region.centre = Vec3(0, 0, -0.01);
+    ins.region.height = 0.018;
+    ins.velocity = Vec3(0, 0, -1.0);
+    s->insertRandom(ins); // below the sieve, leaving
+    return s;
+}
+
+} // namespace
+
 TEST_P(ThreadIndependence, FinesInAFrozenBedOnTwoAndThreeThreadsFollowOneThreadBitForBit)
 {
     const auto model = dem::rollingModelFromName(GetParam(), "rollingModel");
-    const auto bed = [&](int threads)
-    {
-        auto sim = demTest::simulation(Vec3(0, 0, -9.81), 0, model);
-        sim.threads = threads;
-        dem::GroupParams packing = demTest::sievedColumnPacking();
-        packing.frozen = true;
-        auto s = demTest::sievedColumnOf(sim, {packing, demTest::group("fines", "glass", 0.002)}, {"fines"});
-        dem::InsertionParams ins;
-        ins.group = "packing";
-        ins.count = 200;
-        ins.seed = 31;
-        ins.region.radius = 0.04;
-        ins.region.centre = Vec3(0, 0, 0.05);
-        ins.region.height = 0.1;
-        s->insertRandom(ins);
-        ins.group = "fines";
-        ins.count = 300;
-        ins.seed = 32;
-        ins.velocity = Vec3(0, 0, -0.5);
-        s->insertRandom(ins); // among the spheres, thrown down
-        ins.count = 40;
-        ins.seed = 33;
-        ins.region.centre = Vec3(0, 0, -0.01);
-        ins.region.height = 0.018;
-        ins.velocity = Vec3(0, 0, -1.0);
-        s->insertRandom(ins); // below the sieve, leaving
-        return s;
-    };
+    const auto bed = [&](int threads) { return finesInAFrozenBed(threads, model); };
     auto one = bed(1);
     const long steps = 20000;
     one->step(steps);
@@ -191,5 +201,44 @@ TEST_P(ThreadIndependence, FinesInAFrozenBedOnTwoAndThreeThreadsFollowOneThreadB
         more->step(steps - steps / 2); // a recorded step between
         ASSERT_EQ(one->exits().size(), more->exits().size());
         expectSameBits(*one, *more);
+    }
+}
+
+// A System stepped inside a parallel region of the caller (OpenMP's nested
+// regions are off by default: its team has one thread, not the two asked
+// for), or under a thread limit: the shares of two threads are taken in
+// turn by the one, with the same sums; the state is that of one thread.
+TEST(ThreadIndependence, FinesInAFrozenBedInATeamSmallerThanAskedFollowOneThreadBitForBit)
+{
+    auto one = finesInAFrozenBed(1, dem::RollingModel::constantTorque);
+    const long steps = 6000;
+    one->step(steps);
+    ASSERT_GT(one->exits().size(), 0u);
+    std::unique_ptr<dem::System> inner[2];
+    std::string error[2]; // an exception may not leave the region
+#pragma omp parallel num_threads(2)
+    {
+#pragma omp for schedule(static)
+        for (int k = 0; k < 2; ++k)
+        {
+            try
+            {
+                inner[k] = finesInAFrozenBed(2, dem::RollingModel::constantTorque);
+                inner[k]->step(steps);
+            }
+            catch (const std::exception& e)
+            {
+                error[k] = e.what();
+            }
+        }
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+        ASSERT_EQ(error[k], "") << "inner run " << k;
+    }
+    for (const auto& s : inner)
+    {
+        ASSERT_EQ(one->exits().size(), s->exits().size());
+        expectSameBits(*one, *s);
     }
 }

@@ -504,7 +504,7 @@ private:
     std::vector<detail::WallWork> wallWork_;
     /// The barrier and per-thread results of the time step's threads.
     std::unique_ptr<detail::StepTeam> team_;
-    std::vector<Vec3> accForce_; ///< pair force sums (one thread)
+    std::vector<Vec3> accForce_; ///< pair force sums (one thread, or the split sums of more)
     std::vector<Vec3> accTorque_;
     bool entriesValid_ = false; ///< per-entry results of the last evaluation kept
     bool accClean_ = false;     ///< accForce_, accTorque_ all zero
