@@ -369,7 +369,8 @@ void System::closingPass(const detail::Evaluation& e, bool drift, detail::Thread
     // sums stay zero
     // one thread, the usual step: the sums read and cleared, the closing
     // kick and the next drift in one
-    const bool usual = direct && drift && !e.record && e.kickHalf == closingTemplate.kickDrift.half;
+    const bool fused = drift && !e.record && e.kickHalf == closingTemplate.kickDrift.half;
+    const bool usual = direct && fused;
     const auto usualLoop = [&](auto index, auto weightOnlyHere)
     {
         const ClosingPass closing = closingTemplate;
@@ -390,18 +391,69 @@ void System::closingPass(const detail::Evaluation& e, bool drift, detail::Thread
         mine.drift.need = need;
         mine.drift.leaving = leaving;
     };
-    if (usual)
+    // more threads on shares, the usual step: a particle's sum and the
+    // results of the later shares' rows, or its gather; its walls; the
+    // closing kick and the next drift in one
+    const auto splitLoop = [&](auto index, auto weightOnlyHere)
+    {
+        const ClosingPass closing = closingTemplate;
+        int bad = 0;
+        int need = 0;
+        int leaving = 0;
+        std::size_t c = 0;
+        const std::size_t nc = work.particle.size();
+        const std::size_t end = shareEntries_.back();
+        std::size_t k0, k1;
+        threadShare(omp_get_thread_num(), omp_get_num_threads(), k0, k1);
+        for (std::size_t k = k0; k < k1; ++k)
+        {
+            const std::size_t i = index(k);
+            const std::uint16_t s = splitSum[i];
+            Vec3 f = Vec3::Zero();
+            Vec3 t = Vec3::Zero();
+            if (s != 0)
+            {
+                f = forceSum[i];
+                t = torqueSum[i];
+                forceSum[i].setZero();
+                torqueSum[i].setZero();
+                const std::size_t later = shareEntries_[s];
+                if (later < end)
+                {
+                    addLaterPairForces(i, later, f, t);
+                }
+            }
+            else
+            {
+                gatherPairForces(i, f, t);
+            }
+            for (; c < nc && work.particle[c] == i; ++c)
+            {
+                f += work.force[c];
+                t += work.torque[c];
+            }
+            closing.closeAndDrift<decltype(weightOnlyHere)::value>(i, f, t, bad, need, leaving);
+        }
+        mine.drift.bad = bad;
+        mine.drift.need = need;
+        mine.drift.leaving = leaving;
+    };
+    if (usual || (split && fused))
     {
         const auto listed = [mobile](std::size_t k) { return mobile[k]; };
         const auto all = [](std::size_t k) { return k; };
-        if (weightOnly)
+        const auto run = [&](auto weightOnlyHere)
         {
-            mobile != nullptr ? usualLoop(listed, std::true_type()) : usualLoop(all, std::true_type());
-        }
-        else
-        {
-            mobile != nullptr ? usualLoop(listed, std::false_type()) : usualLoop(all, std::false_type());
-        }
+            if (usual)
+            {
+                mobile != nullptr ? usualLoop(listed, weightOnlyHere) : usualLoop(all, weightOnlyHere);
+            }
+            else
+            {
+                mobile != nullptr ? splitLoop(listed, weightOnlyHere) : splitLoop(all, weightOnlyHere);
+            }
+        };
+        weightOnly ? run(std::true_type()) : run(std::false_type());
         return;
     }
     const auto loop = [&](auto index)
