@@ -229,6 +229,24 @@ struct ClosingPass
     /// out (adding a zero to a sum that started from +0 changes no bit)
     bool weightOnly;
 
+    /// Particle i's total force from its contact force f: its weight, its
+    /// group's body force less its weight fraction (none when weightOnly),
+    /// the external force (the gas's).
+    template<bool weightOnlyHere>
+    [[gnu::always_inline]] inline Vec3 totalForce(std::size_t i, const Vec3& f) const
+    {
+        const double mi = mass[i];
+        if constexpr (weightOnlyHere)
+        {
+            return f + mi * gravity + externalForce[i];
+        }
+        else
+        {
+            const GroupParams& grp = groups[std::size_t(group[i])];
+            return f + mi * gravity + grp.bodyForce - grp.weightFraction * mi * gravity + externalForce[i];
+        }
+    }
+
     [[gnu::always_inline]] inline void operator()(
         std::size_t i, Vec3 f, const Vec3& t, int& bad, int& need, int& leaving) const
     {
@@ -236,17 +254,7 @@ struct ClosingPass
         {
             contactForce[i] = f;
         }
-        const double mi = mass[i];
-        Vec3 fTotal;
-        if (weightOnly)
-        {
-            fTotal = f + mi * gravity + externalForce[i];
-        }
-        else
-        {
-            const GroupParams& grp = groups[std::size_t(group[i])];
-            fTotal = f + mi * gravity + grp.bodyForce - grp.weightFraction * mi * gravity + externalForce[i];
-        }
+        const Vec3 fTotal = weightOnly ? totalForce<true>(i, f) : totalForce<false>(i, f);
         force[i] = fTotal;
         torque[i] = t;
         // second half kick of velocity Verlet (0 when only forces are wanted)
@@ -270,17 +278,7 @@ struct ClosingPass
     [[gnu::always_inline]] inline void closeAndDrift(
         std::size_t i, const Vec3& f, const Vec3& t, int& bad, int& need, int& leaving) const
     {
-        const double mi = mass[i];
-        Vec3 fTotal;
-        if constexpr (weightOnlyHere)
-        {
-            fTotal = f + mi * gravity + externalForce[i];
-        }
-        else
-        {
-            const GroupParams& grp = groups[std::size_t(group[i])];
-            fTotal = f + mi * gravity + grp.bodyForce - grp.weightFraction * mi * gravity + externalForce[i];
-        }
+        const Vec3 fTotal = totalForce<weightOnlyHere>(i, f);
         force[i] = fTotal;
         torque[i] = t;
         const double kv = kickHalf * invMass[i];

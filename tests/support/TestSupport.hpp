@@ -276,6 +276,22 @@ inline dem::GroupParams sievedColumnPacking()
     return packing;
 }
 
+/// 200 spheres of "packing" placed at random without overlap above the
+/// sieve of sievedColumnOf (0 < z < 0.1 m, the column's radius), at rest;
+/// returns their insertion parameters for the caller's next insertions.
+inline dem::InsertionParams insertSievedColumnPacking(dem::System& s, std::uint64_t seed)
+{
+    dem::InsertionParams ins;
+    ins.group = "packing";
+    ins.count = 200;
+    ins.seed = seed;
+    ins.region.radius = 0.04;
+    ins.region.centre = Vec3(0, 0, 0.05);
+    ins.region.height = 0.1;
+    s.insertRandom(ins);
+    return ins;
+}
+
 inline std::unique_ptr<dem::System> sievedColumn(const dem::SimulationParams& sim)
 {
     return sievedColumnOf(sim, {sievedColumnPacking(), group("fines", "glass", 0.002)}, {"fines"});

@@ -675,14 +675,7 @@ std::unique_ptr<dem::System> frozenBedWithBeads()
         {packing, demTest::group("fines", "glass", 0.002), demTest::group("beads", "glass", 0.003),
             demTest::group("boulders", "glass", 0.024)},
         {"fines", "beads"});
-    dem::InsertionParams ins;
-    ins.group = "packing";
-    ins.count = 200;
-    ins.seed = 21;
-    ins.region.radius = 0.04;
-    ins.region.centre = Vec3(0, 0, 0.05);
-    ins.region.height = 0.1;
-    s->insertRandom(ins);
+    dem::InsertionParams ins = demTest::insertSievedColumnPacking(*s, 21);
     ins.group = "beads";
     ins.count = 40;
     ins.seed = 22;

@@ -158,14 +158,7 @@ std::unique_ptr<dem::System> finesInAFrozenBed(int threads, dem::RollingModel mo
     dem::GroupParams packing = demTest::sievedColumnPacking();
     packing.frozen = true;
     auto s = demTest::sievedColumnOf(sim, {packing, demTest::group("fines", "glass", 0.002)}, {"fines"});
-    dem::InsertionParams ins;
-    ins.group = "packing";
-    ins.count = 200;
-    ins.seed = 31;
-    ins.region.radius = 0.04;
-    ins.region.centre = Vec3(0, 0, 0.05);
-    ins.region.height = 0.1;
-    s->insertRandom(ins);
+    dem::InsertionParams ins = demTest::insertSievedColumnPacking(*s, 31);
     ins.group = "fines";
     ins.count = 300;
     ins.seed = 32;
