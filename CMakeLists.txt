@@ -9,6 +9,13 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
+# For maintainers: the standard library's bounds and precondition checks
+# (an index out of range aborts with its place); slower, off by default.
+option(PERCOLATION_ASSERTIONS "Build with the standard library's assertions (_GLIBCXX_ASSERTIONS)" OFF)
+if(PERCOLATION_ASSERTIONS)
+    add_compile_definitions(_GLIBCXX_ASSERTIONS)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 
