@@ -84,12 +84,12 @@ void writeBack(const detail::ContactBatch& b, int count, double dt, const PairOu
         if constexpr (split)
         {
             // this thread's own sums; a result another thread adds (its
-            // particle's or a gathered one) is kept for it
+            // particle's or a gathered one) is kept for it (when not all are)
             const std::size_t i = std::size_t(b.self[l]);
             const std::size_t j = std::size_t(b.partner[l]);
             const bool sumI = (b.invMi[l] != 0) & (out.splitSum[i] == out.me);
             const bool sumJ = (b.invMj[l] != 0) & (out.splitSum[j] == out.me);
-            if (keeping || ((b.invMi[l] != 0) & !sumI) || ((b.invMj[l] != 0) & !sumJ))
+            if (!keeping && (((b.invMi[l] != 0) & !sumI) || ((b.invMj[l] != 0) & !sumJ)))
             {
                 fi[k] = f;
                 tiOut[k] = ti;

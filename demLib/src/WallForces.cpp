@@ -362,9 +362,41 @@ void System::closingPass(const detail::Evaluation& e, bool drift, detail::Thread
     const std::size_t nm = mobile_.size();
     const std::size_t* const mobile = nm == p_.size() ? nullptr : mobile_.data();
     const detail::WallWork& work = wallWork_[std::size_t(omp_get_thread_num())];
-    // the same static partition of the mobile particles as the wall pass;
-    // frozen particles need no force (refreshFrozenContactForces), their
-    // sums stay zero
+    // Each loop takes the same static partition of the mobile particles as
+    // the wall pass; frozen particles need no force
+    // (refreshFrozenContactForces), their sums stay zero.
+    // A particle's pair and wall forces (f, t from zero; its thread's wall
+    // results at c of nc, in the order of the particles): its sum (one thread;
+    // split: with the results of the later shares' rows), or its gather
+    const std::size_t laterEnd = split ? shareEntries_.back() : 0;
+    const auto pairAndWallForces = [&](auto splitOnly, std::size_t i, std::size_t& c, std::size_t nc, Vec3& f, Vec3& t)
+    {
+        constexpr bool onlySplit = decltype(splitOnly)::value; // known: split, not direct
+        if ((!onlySplit && direct) || ((onlySplit || split) && splitSum[i] != 0))
+        {
+            // read and cleared for the next evaluation
+            f = forceSum[i];
+            t = torqueSum[i];
+            forceSum[i].setZero();
+            torqueSum[i].setZero();
+            // the rows of the shares after the one that summed it come
+            // after (the closing pass's shares need not be the pair pass's)
+            const std::size_t later = (onlySplit || split) ? shareEntries_[splitSum[i]] : laterEnd;
+            if (later < laterEnd)
+            {
+                addLaterPairForces(i, later, f, t);
+            }
+        }
+        else
+        {
+            gatherPairForces(i, f, t);
+        }
+        for (; c < nc && work.particle[c] == i; ++c)
+        {
+            f += work.force[c];
+            t += work.torque[c];
+        }
+    };
     // one thread, the usual step: the sums read and cleared, the closing
     // kick and the next drift in one
     const bool fused = drift && !e.record && e.kickHalf == closingTemplate.kickDrift.half;
@@ -400,36 +432,14 @@ void System::closingPass(const detail::Evaluation& e, bool drift, detail::Thread
         int leaving = 0;
         std::size_t c = 0;
         const std::size_t nc = work.particle.size();
-        const std::size_t end = shareEntries_.back();
         std::size_t k0, k1;
         threadShare(omp_get_thread_num(), omp_get_num_threads(), k0, k1);
         for (std::size_t k = k0; k < k1; ++k)
         {
             const std::size_t i = index(k);
-            const std::uint16_t s = splitSum[i];
             Vec3 f = Vec3::Zero();
             Vec3 t = Vec3::Zero();
-            if (s != 0)
-            {
-                f = forceSum[i];
-                t = torqueSum[i];
-                forceSum[i].setZero();
-                torqueSum[i].setZero();
-                const std::size_t later = shareEntries_[s];
-                if (later < end)
-                {
-                    addLaterPairForces(i, later, f, t);
-                }
-            }
-            else
-            {
-                gatherPairForces(i, f, t);
-            }
-            for (; c < nc && work.particle[c] == i; ++c)
-            {
-                f += work.force[c];
-                t += work.torque[c];
-            }
+            pairAndWallForces(std::true_type(), i, c, nc, f, t);
             closing.closeAndDrift<decltype(weightOnlyHere)::value>(i, f, t, bad, need, leaving);
         }
         mine.drift.bad = bad;
@@ -469,30 +479,7 @@ void System::closingPass(const detail::Evaluation& e, bool drift, detail::Thread
             const std::size_t i = index(k);
             Vec3 f = Vec3::Zero();
             Vec3 t = Vec3::Zero();
-            if (direct || (split && splitSum[i] != 0))
-            {
-                // read and cleared for the next evaluation
-                f = forceSum[i];
-                t = torqueSum[i];
-                forceSum[i].setZero();
-                torqueSum[i].setZero();
-                if (split)
-                {
-                    // the results of the rows of the threads after the one
-                    // that summed it come after (the closing pass's shares
-                    // need not be the pair pass's)
-                    addLaterPairForces(i, shareEntries_[splitSum[i]], f, t);
-                }
-            }
-            else
-            {
-                gatherPairForces(i, f, t);
-            }
-            for (; c < nc && work.particle[c] == i; ++c)
-            {
-                f += work.force[c];
-                t += work.torque[c];
-            }
+            pairAndWallForces(std::false_type(), i, c, nc, f, t);
             closing(i, f, t, bad, need, leaving);
         }
         mine.drift.bad = bad;
