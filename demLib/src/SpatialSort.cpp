@@ -61,7 +61,11 @@ void System::sortParticles()
     {
         const Vec3 c = (x[i] - lo) * inv;
         const auto cell = [](double u) { return std::uint64_t(std::clamp(u, 0.0, double(0x1fffff))); };
-        return spreadBits3(cell(c.x())) | (spreadBits3(cell(c.y())) << 1) | (spreadBits3(cell(c.z())) << 2);
+        // the moving particles after the frozen ones (bit 63; the curve
+        // uses 63): a frozen packing stays where it is when its fines are
+        // sorted, and the fines lie together, in the order of the curve
+        const std::uint64_t movingLast = (frozen[i] & 1) == 0 ? std::uint64_t(1) << 63 : 0;
+        return spreadBits3(cell(c.x())) | (spreadBits3(cell(c.y())) << 1) | (spreadBits3(cell(c.z())) << 2) | movingLast;
     };
     std::size_t descents = 0;
     if (keep)
@@ -96,38 +100,61 @@ void System::sortParticles()
     sortKeyLayout_ = layout_;
     sortKeyGeneration_ = generation_;
     sortKeyInv_ = inv;
-    // Reorder only when an eighth of the particles are out of order (a
-    // state function, so a restarted run sorts when the uninterrupted one
-    // does): the few fines that change cell between two rebuilds are not
-    // worth a permutation of every array.
-    if (8 * descents <= n)
+    // Reorder only when an eighth of the moving particles are out of order
+    // (a state function, so a restarted run sorts when the uninterrupted
+    // one does): the few fines that change cell between two rebuilds are
+    // not worth a permutation. (Counted against the moving particles, not
+    // all: the fines of a frozen bed are then kept in the order of the
+    // curve, so that each thread's share of them is a region of space, and
+    // the threads exchange the state of few particles at every step.)
+    const std::vector<std::size_t>& moving = movingIndex();
+    const std::size_t nm = moving.size();
+    if (nm == 0 || 8 * descents <= nm)
     {
         return;
     }
+    // With the frozen particles in order before every moving one (as a
+    // sort leaves them while the particle set stands), only the moving
+    // ones are sorted and moved: the frozen keep their places.
+    const std::size_t first = (frozenDescents_ == 0 && moving.front() == n - nm) ? n - nm : 0;
     auto& keys = sortKeys_;
-    keys.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
+    keys.resize(n - first);
+    for (std::size_t i = first; i < n; ++i)
     {
-        keys[i] = {cached[i], std::uint32_t(i)};
+        keys[i - first] = {cached[i], std::uint32_t(i)};
     }
     std::sort(keys.begin(), keys.end());
     std::vector<long>& newIndex = newIndexScratch_;
     newIndex.resize(n);
-    for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t i = 0; i < first; ++i)
     {
-        newIndex[keys[k].second] = long(k);
+        newIndex[i] = long(i);
     }
-    // gather each array through the order into a buffer and swap: the
+    for (std::size_t k = 0; k < keys.size(); ++k)
+    {
+        newIndex[keys[k].second] = long(first + k);
+    }
+    // gather each array's moved part through the order into a buffer and
+    // swap (the whole array) or copy it back (the moved part only): the
     // buffer then holds the old array, the next one of its type is written
     // into it (no allocation once the sizes have settled)
     const auto permute = [&](auto& v, auto& buffer)
     {
-        buffer.resize(n);
-        for (std::size_t k = 0; k < n; ++k)
+        if (first == 0)
         {
-            buffer[k] = v[keys[k].second];
+            buffer.resize(n);
+            for (std::size_t k = 0; k < n; ++k)
+            {
+                buffer[k] = v[keys[k].second];
+            }
+            v.swap(buffer);
+            return;
         }
-        v.swap(buffer);
+        buffer.assign(v.begin() + std::ptrdiff_t(first), v.end());
+        for (std::size_t k = 0; k < keys.size(); ++k)
+        {
+            v[first + k] = buffer[keys[k].second - first];
+        }
     };
     forEachStateArray(
         [&](auto& v)
@@ -150,7 +177,18 @@ void System::sortParticles()
         });
     list_->permute(newIndex);
     ++layout_;
-    nearGeneration_ = ~std::uint64_t(0); // the walls and guards of every particle made again
+    if (first == 0)
+    {
+        nearGeneration_ = ~std::uint64_t(0); // the walls and guards of every particle made again
+        return;
+    }
+    // the frozen kept their places: their keys and walls stand (those of
+    // the moving ones are made again at every build)
+    for (std::size_t k = 0; k < keys.size(); ++k)
+    {
+        cached[first + k] = keys[k].first;
+    }
+    sortKeyLayout_ = layout_;
 }
 
 } // namespace dem

@@ -8,7 +8,8 @@
 // reordering would be off by its whole displacement (1e-3 to 1e-2 of a
 // diameter over the run), a lost tangential spring by its stretch. Also:
 // particles added after a build, removals (exit plane) in between, and
-// 1 and 2 threads equal bit for bit with sorting on.
+// 1 and 2 threads equal bit for bit with sorting on; in a frozen bed, the
+// fines sorted after the packing, which keeps its places.
 #include "TestSupport.hpp"
 
 #include "demLib/Error.hpp"
@@ -243,6 +244,128 @@ TEST(SpatialSort, IndexOfIdFollowsReorderingsRemovalsAndAdditions)
     EXPECT_EQ(s->indexOfId(999999999999LL), -1);
     s->step(1000);
     expectIdViewMatches(*s, "after more steps");
+}
+
+namespace
+{
+
+/// Every particle's state by id (position, velocity, spin, radius, group).
+struct State
+{
+    Vec3 x, v, omega;
+    double radius;
+    int group;
+};
+std::map<std::int64_t, State> stateById(const dem::Particles& p)
+{
+    std::map<std::int64_t, State> m;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        m[p.id[i]] = {p.x[i], p.v[i], p.omega[i], p.radius[i], p.group[i]};
+    }
+    return m;
+}
+
+/// The pack poured and then frozen, its fines falling (sorting from sortFrom)
+std::unique_ptr<dem::System> frozenPack(long sortFrom)
+{
+    auto s = pack(sortFrom, 1);
+    s->step(15000);
+    s->setGroupFrozen(s->groupIndex("packing"), true);
+    addFines(*s);
+    s->step(2500);
+    return s;
+}
+
+} // namespace
+
+TEST(SpatialSort, FinesOfAFrozenBedAreSortedAfterItAndThePackingKeepsItsPlaces)
+{
+    // In a bed whose packing is frozen the moving particles are sorted when
+    // an eighth of them are out of order, and lie after the frozen ones:
+    // a sort then moves the fines only. Fines added in a random order
+    // after the others force one; every particle keeps its whole state
+    // through it, and the frozen ones their places.
+    auto s = frozenPack(1);
+    const auto& p = s->particles();
+    const std::size_t frozen = s->count(s->groupIndex("packing"));
+    ASSERT_GT(frozen, 0u);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        ASSERT_EQ(p.group[i] == s->groupIndex("packing"), i < frozen)
+            << "the frozen particles should come first; index " << i;
+    }
+    addFines(*s);
+    const std::vector<std::int64_t> before(p.id.begin(), p.id.end());
+    const auto states = stateById(p);
+    s->invalidateNeighbours();
+    s->step(0); // the list made again (and the sort), no motion
+    ASSERT_EQ(p.size(), before.size());
+    EXPECT_TRUE(std::equal(before.begin(), before.begin() + std::ptrdiff_t(frozen), p.id.begin()))
+        << "the frozen particles should have kept their places";
+    EXPECT_FALSE(std::equal(before.begin(), before.end(), p.id.begin()))
+        << "the fines added out of order should have been sorted";
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const auto it = states.find(p.id[i]);
+        ASSERT_NE(it, states.end()) << "particle " << p.id[i] << " not there before";
+        const State& b = it->second;
+        changed += (b.x != p.x[i] || b.v != p.v[i] || b.omega != p.omega[i] || b.radius != p.radius[i]
+                       || b.group != p.group[i])
+                       ? 1
+                       : 0;
+    }
+    EXPECT_EQ(changed, 0u) << "particles whose state changed in the sort";
+    expectIdViewMatches(*s, "after the fines' sort");
+}
+
+TEST(SpatialSort, FinesSortedInAFrozenBedFollowTheRunInInsertionOrder)
+{
+    // The frozen pack with its fines falling, continued from the same state
+    // with and without sorting: the sorted run reorders its fines (after
+    // the frozen packing, which keeps its places) as they fall, their
+    // contact and wall histories with them; only the order of the sums
+    // differs.
+    auto base = frozenPack(0);
+    const std::string path = ::testing::TempDir() + "spatialSortFrozen.bin";
+    base->writeCheckpoint(path);
+    auto sorted = pack(1, 1);
+    auto plain = pack(0, 1);
+    for (auto* s : {sorted.get(), plain.get()})
+    {
+        s->readCheckpoint(path);
+        s->invalidateNeighbours();
+    }
+    std::remove(path.c_str());
+    sorted->step(1);
+    plain->step(1);
+    const std::vector<std::int64_t> first(sorted->particles().id.begin(), sorted->particles().id.end());
+    // in chunks, the contacts of the fines counted as they go
+    std::size_t contacts = 0;
+    for (int c = 0; c < 20; ++c)
+    {
+        sorted->step(100);
+        plain->step(100);
+        contacts += sorted->stats().activeContacts + sorted->stats().wallContacts;
+    }
+    const auto& p = sorted->particles();
+    ASSERT_TRUE(insertionOrder(plain->particles()));
+    // the order after the first step of those still there (fines leave
+    // through the exit plane below the sieve)
+    std::vector<std::int64_t> stayed;
+    for (std::int64_t id : first)
+    {
+        stayed.push_back(sorted->indexOfId(id) >= 0 ? id : -1);
+    }
+    stayed.erase(std::remove(stayed.begin(), stayed.end(), std::int64_t(-1)), stayed.end());
+    ASSERT_EQ(p.size(), stayed.size());
+    EXPECT_FALSE(std::equal(stayed.begin(), stayed.end(), p.id.begin()))
+        << "the fines should have been sorted again in the window";
+    ASSERT_GT(contacts, 100u) << "a real test needs contacts (summed over 20 samples)";
+    const Difference d = difference(*sorted, *plain);
+    EXPECT_LE(d.x, 1e-10) << "largest position difference, m";
+    EXPECT_LE(d.v, 1e-5) << "largest velocity difference, m/s (spin x 1 cm)";
 }
 
 TEST(SpatialSort, NegativeThresholdIsRefused)

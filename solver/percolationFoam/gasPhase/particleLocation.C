@@ -87,9 +87,21 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
         // Particles left (exit plane), were added, or demLib reordered them
         // (spatial sorting at a neighbour rebuild): the points of those
         // still present move to their new places (demLib's view from id to
-        // index), the rest are located below
+        // index), the rest are located below. The first ones still at
+        // their places stay where they are: a sort of the fines of a
+        // frozen bed moves those after the packing only.
         // (into the spare arrays of the last time: no fresh pages, which
         // cost more than the copy for 10^5 particles)
+        std::size_t same = 0;
+        while
+        (
+            same < std::min(mappedId_.size(), n)
+         && mappedId_[same] == p.id[same]
+        )
+        {
+            ++same;
+        }
+        const std::size_t m = n - same;
         std::vector<std::int64_t>& id = spare_.id;
         std::vector<dem::Vec3>& x = spare_.x;
         std::vector<scalar>& r = spare_.r;
@@ -97,21 +109,21 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
         std::vector<label>& pCells = spare_.particleCell;
         std::vector<label>& pWeights = spare_.particleWeight;
         std::vector<label>& nPCells = spare_.nParticleCells;
-        id.assign(n, -2);
-        x.assign(n, dem::Vec3::Zero());
-        r.assign(n, 0);
-        cells.assign(n*nPts, -1);
-        pCells.assign(n*nPts, -1);
-        pWeights.assign(n*nPts, 0);
-        nPCells.assign(n, 0);
-        for (std::size_t k = 0; k < mappedId_.size(); ++k)
+        id.assign(m, -2);
+        x.assign(m, dem::Vec3::Zero());
+        r.assign(m, 0);
+        cells.assign(m*nPts, -1);
+        pCells.assign(m*nPts, -1);
+        pWeights.assign(m*nPts, 0);
+        nPCells.assign(m, 0);
+        for (std::size_t k = same; k < mappedId_.size(); ++k)
         {
             const long at = system.indexOfId(mappedId_[k]);
-            if (at < 0)
+            if (at < long(same))
             {
                 continue;
             }
-            const std::size_t i = std::size_t(at);
+            const std::size_t i = std::size_t(at) - same;
             id[i] = mappedId_[k];
             x[i] = mappedX_[k];
             r[i] = mappedR_[k];
@@ -121,28 +133,47 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
                 pointCell_.begin() + (k + 1)*nPts,
                 cells.begin() + i*nPts
             );
-            const label m = nParticleCells_[k];
+            const label mk = nParticleCells_[k];
             std::copy
             (
                 particleCell_.begin() + k*nPts,
-                particleCell_.begin() + k*nPts + m,
+                particleCell_.begin() + k*nPts + mk,
                 pCells.begin() + i*nPts
             );
             std::copy
             (
                 particleWeight_.begin() + k*nPts,
-                particleWeight_.begin() + k*nPts + m,
+                particleWeight_.begin() + k*nPts + mk,
                 pWeights.begin() + i*nPts
             );
-            nPCells[i] = m;
+            nPCells[i] = mk;
         }
-        mappedId_.swap(id);
-        mappedX_.swap(x);
-        mappedR_.swap(r);
-        pointCell_.swap(cells);
-        particleCell_.swap(pCells);
-        particleWeight_.swap(pWeights);
-        nParticleCells_.swap(nPCells);
+        if (same == 0)
+        {
+            mappedId_.swap(id);
+            mappedX_.swap(x);
+            mappedR_.swap(r);
+            pointCell_.swap(cells);
+            particleCell_.swap(pCells);
+            particleWeight_.swap(pWeights);
+            nParticleCells_.swap(nPCells);
+        }
+        else
+        {
+            // the moved ones copied back after those that stayed
+            const auto place = [same](auto& to, const auto& from, std::size_t per)
+            {
+                to.resize(same*per);
+                to.insert(to.end(), from.begin(), from.end());
+            };
+            place(mappedId_, id, 1);
+            place(mappedX_, x, 1);
+            place(mappedR_, r, 1);
+            place(pointCell_, cells, nPts);
+            place(particleCell_, pCells, nPts);
+            place(particleWeight_, pWeights, nPts);
+            place(nParticleCells_, nPCells, 1);
+        }
         }
     }
 
