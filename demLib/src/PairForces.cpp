@@ -118,7 +118,7 @@ void writeBack(const detail::ContactBatch& b, int count, double dt, const PairOu
             if (b.invMj[l] != 0)
             {
                 const std::size_t j = std::size_t(b.partner[l]);
-                af[j] -= f;
+                af[j] -= f; // the reaction on j
                 at[j] += tj;
             }
         }
