@@ -64,6 +64,13 @@ percolationTest(guardTest unit unit/GuardTest.cpp)
 percolationTest(contactKernelTest unit unit/ContactKernelTest.cpp)
 percolationTest(checkpointIntegrityTest unit unit/CheckpointIntegrityTest.cpp)
 
+# The mutation list of tests/mutants/run (a check of the tests, run by hand)
+# against the sources: every mutant's line still in its file, once, so that
+# a change of the code cannot leave a mutant pointing at nothing
+add_test(NAME mutation_list_names_lines_that_are_in_the_sources
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mutants/run --check)
+set_tests_properties(mutation_list_names_lines_that_are_in_the_sources PROPERTIES LABELS unit TIMEOUT 60)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/coupled/CMakeLists.txt)
     add_subdirectory(coupled)
 endif()
