@@ -541,8 +541,13 @@ void NeighbourList::renumber(const std::vector<long>& newIndex, std::size_t newS
     transposedValid_ = false;
 }
 
-void NeighbourList::permute(const std::vector<long>& newIndex)
+void NeighbourList::permute(const std::vector<long>& newIndex, std::size_t first)
 {
+    if (first > 0)
+    {
+        permuteFrom(newIndex, first);
+        return;
+    }
     // the cells keep their members (a frozen level stays valid), the
     // particles their size classes (the frozen ones of each class are
     // listed again at the next build, in the new order)
@@ -624,6 +629,132 @@ void NeighbourList::permute(const std::vector<long>& newIndex)
     nbr.swap(nb);
     hist.swap(h);
     findRows();
+    transposedValid_ = false;
+}
+
+void NeighbourList::permuteFrom(const std::vector<long>& newIndex, std::size_t first)
+{
+    // the cells keep their members, the particles before first their
+    // places (and the frozen ones of each class their lists)
+    for (auto& g : grids_)
+    {
+        for (int& m : g.members)
+        {
+            if (std::size_t(m) >= first)
+            {
+                m = int(newIndex[std::size_t(m)]);
+            }
+        }
+    }
+    const std::size_t total = newIndex.size();
+    if (level_.size() == total)
+    {
+        levelScratch_.assign(level_.begin() + std::ptrdiff_t(first), level_.end());
+        for (std::size_t i = first; i < total; ++i)
+        {
+            level_[std::size_t(newIndex[i])] = levelScratch_[i - first];
+        }
+    }
+    else
+    {
+        levelGeneration_ = ~std::uint64_t(0);
+    }
+    const std::size_t n = particles();
+    if (n > total)
+    {
+        throw std::logic_error("NeighbourList::permute: the list has more rows than particles");
+    }
+    if (n == 0)
+    {
+        clear();
+        return;
+    }
+    const auto sortRow = [this](std::size_t b, std::size_t e)
+    {
+        // insertion sort: a row holds a few entries
+        for (std::size_t a = b + 1; a < e; ++a)
+        {
+            const int key = nbr[a];
+            const ContactHistory hk = hist[a];
+            std::size_t c = a;
+            while (c > b && nbr[c - 1] > key)
+            {
+                nbr[c] = nbr[c - 1];
+                hist[c] = hist[c - 1];
+                --c;
+            }
+            nbr[c] = key;
+            hist[c] = hk;
+        }
+    };
+    // the rows before first stay; their partners from first on renumbered
+    const std::size_t keep = std::min(first, n);
+    for (std::size_t i : rows)
+    {
+        if (i >= keep)
+        {
+            break;
+        }
+        bool changed = false;
+        for (std::size_t k = start[i]; k < start[i + 1]; ++k)
+        {
+            if (std::size_t(nbr[k]) >= first)
+            {
+                nbr[k] = int(newIndex[std::size_t(nbr[k])]);
+                changed = true;
+            }
+        }
+        if (changed)
+        {
+            sortRow(start[i], start[i + 1]);
+        }
+    }
+    // the rows from first on in the new order (counting sort), after them
+    // (a list older than the particle set has no rows for the last ones)
+    const std::size_t base = start[keep];
+    std::vector<std::size_t>& s = prevStart_;
+    std::vector<int>& nb = prevNbr_;
+    std::vector<ContactHistory>& h = prevHist_;
+    s.assign(total - keep + 1, 0);
+    for (std::size_t i = keep; i < n; ++i)
+    {
+        s[std::size_t(newIndex[i]) - keep + 1] += start[i + 1] - start[i];
+    }
+    s[0] = base;
+    for (std::size_t q = 0; q + keep < total; ++q)
+    {
+        s[q + 1] += s[q];
+    }
+    const std::size_t end = start[n];
+    nb.resize(end - base);
+    h.resize(end - base);
+    for (std::size_t i = keep; i < n; ++i)
+    {
+        const std::size_t r = std::size_t(newIndex[i]) - keep;
+        std::size_t o = s[r] - base;
+        for (std::size_t k = start[i]; k < start[i + 1]; ++k, ++o)
+        {
+            nb[o] = int(newIndex[std::size_t(nbr[k])]);
+            h[o] = hist[k];
+        }
+    }
+    std::copy(nb.begin(), nb.end(), nbr.begin() + std::ptrdiff_t(base));
+    std::copy(h.begin(), h.end(), hist.begin() + std::ptrdiff_t(base));
+    start.resize(total + 1);
+    std::copy(s.begin(), s.end(), start.begin() + std::ptrdiff_t(keep));
+    for (std::size_t r = keep; r < total; ++r)
+    {
+        sortRow(start[r], start[r + 1]);
+    }
+    // the rows with entries: those before first, then the moved ones
+    rows.erase(std::lower_bound(rows.begin(), rows.end(), keep), rows.end());
+    for (std::size_t r = keep; r < total; ++r)
+    {
+        if (start[r] != start[r + 1])
+        {
+            rows.push_back(r);
+        }
+    }
     transposedValid_ = false;
 }
 

@@ -257,7 +257,11 @@ public:
     /// Renumber particles after a reordering, newIndex[old] a permutation:
     /// the pairs and their history are kept (for the next build), the
     /// per-entry forces are not (the next build resets them).
-    void permute(const std::vector<long>& newIndex);
+    /// first > 0: the particles before it keep their places (newIndex[i]
+    /// == i): only the rows from it on are moved, those before renumbered
+    /// where they hold a later particle (the passes at the cost of the
+    /// moved ones and their partners).
+    void permute(const std::vector<long>& newIndex, std::size_t first = 0);
 
     void clear();
     /// clear() and the cells of every size class: for a particle set
@@ -328,6 +332,8 @@ private:
     void buildTransposed();
     /// rows from start.
     void findRows();
+    /// permute with the particles before first in their places
+    void permuteFrom(const std::vector<long>& newIndex, std::size_t first);
     /// Capacity in the spare buffers for a list of the current size.
     void reserveSpare();
 

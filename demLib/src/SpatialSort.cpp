@@ -175,7 +175,7 @@ void System::sortParticles()
             else
                 static_assert(std::is_same_v<T, void>, "a per-particle array of a type without a sort buffer");
         });
-    list_->permute(newIndex);
+    list_->permute(newIndex, first);
     ++layout_;
     if (first == 0)
     {

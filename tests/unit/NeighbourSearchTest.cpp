@@ -11,6 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <map>
 #include <memory>
 #include <random>
 
@@ -319,4 +322,111 @@ TEST(NeighbourSearch, FinesAmongAFrozenPackingMeetTheContactsOfBruteForceOverReb
     EXPECT_GE(s.stats().neighbourBuilds - builds, 5) << "the list must have been rebuilt several times";
     EXPECT_LT(p.size(), std::size_t(lattice * lattice * lattice + 380)) << "fines must have been removed";
     EXPECT_GT(contacts, 100u) << "the fines must touch the packing";
+}
+
+namespace
+{
+
+/// A frozen lattice of 10 mm spheres and 120 moving ones of the same size
+/// thrown at it from every side at 2 m/s (frictional: their contacts keep
+/// tangential and rolling springs); sorting from sortFrom particles on.
+std::unique_ptr<dem::System> thrownAtALattice(long sortFrom)
+{
+    auto sim = demTest::simulation(Vec3::Zero(), 1e-5);
+    sim.maxOverlapFraction = 0.5;
+    sim.spatialSortFrom = sortFrom;
+    auto s = std::make_unique<dem::System>(sim,
+        std::vector<dem::MaterialParams>{demTest::material("m", youngModulus, poisson, density, 0.3, 0.002, 0.3)},
+        std::vector<dem::GroupParams>{demTest::group("packing", "m", 0.01), demTest::group("thrown", "m", 0.01)},
+        std::vector<dem::WallParams>{});
+    const int lattice = 5;
+    const double spacing = 0.0099;
+    for (int a = 0; a < lattice; ++a)
+    {
+        for (int b = 0; b < lattice; ++b)
+        {
+            for (int c = 0; c < lattice; ++c)
+            {
+                s->addParticle(0, 0.01, Vec3(a, b, c) * spacing);
+            }
+        }
+    }
+    s->setGroupFrozen(0, true);
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> gauss;
+    const auto& p = s->particles();
+    const Vec3 centre = Vec3::Constant(0.5 * (lattice - 1) * spacing);
+    std::size_t thrown = 0;
+    while (thrown < 120)
+    {
+        // on a shell around the lattice, aimed near its centre, apart
+        const Vec3 dir = Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+        const Vec3 x = centre + (0.04 + 0.03 * std::abs(gauss(rng))) * dir;
+        bool ok = true;
+        for (std::size_t j = 0; j < p.size() && ok; ++j)
+        {
+            ok = (x - p.x[j]).norm() > 0.0105;
+        }
+        if (ok)
+        {
+            const Vec3 aim = (centre + 0.01 * Vec3(gauss(rng), gauss(rng), gauss(rng)) - x).normalized();
+            s->addParticle(1, 0.01, x, 2.0 * aim);
+            ++thrown;
+        }
+    }
+    return s;
+}
+
+} // namespace
+
+TEST(NeighbourSearch, SpheresThrownAtAFrozenLatticeOfTheirSizeKeepTheirContactHistoriesThroughSorts)
+{
+    // One size class for the frozen and the moving spheres: a pair of the
+    // two is listed in the row of the lower index, a frozen one's. The
+    // moving spheres are sorted again and again after the frozen ones,
+    // which keep their places, their rows' moving partners renumbered and
+    // the springs carried to the next list with them. The run follows the
+    // one without sorting (its lists in insertion order) but for the order
+    // of the sums: with the frozen rows' partners left unrenumbered the
+    // springs go to other pairs (measured: 4e-3 m and 1.1 m/s apart after
+    // 3000 steps; sorted as it is: 1.4e-17 m, 1.8e-14 m/s).
+    auto sorted = thrownAtALattice(100);
+    auto plain = thrownAtALattice(0);
+    const auto& p = sorted->particles();
+    sorted->step(1);
+    plain->step(1);
+    const std::size_t frozenCount = sorted->count(0);
+    const std::vector<std::int64_t> frozenIds(p.id.begin(), p.id.begin() + std::ptrdiff_t(frozenCount));
+    std::vector<std::int64_t> order(p.id.begin(), p.id.end());
+    std::size_t reorders = 0;
+    std::size_t contacts = 0;
+    for (int chunk = 0; chunk < 30; ++chunk)
+    {
+        sorted->step(100);
+        plain->step(100);
+        const std::vector<std::int64_t> now(p.id.begin(), p.id.end());
+        reorders += now != order ? 1 : 0;
+        order = now;
+        contacts += sorted->stats().activeContacts;
+    }
+    std::map<std::int64_t, std::size_t> at;
+    for (std::size_t i = 0; i < plain->particles().size(); ++i)
+    {
+        at[plain->particles().id[i]] = i;
+    }
+    double dx = 0;
+    double dv = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const std::size_t j = at.at(p.id[i]);
+        dx = std::max(dx, (p.x[i] - plain->particles().x[j]).norm());
+        dv = std::max({dv, (p.v[i] - plain->particles().v[j]).norm(),
+                           0.01 * (p.omega[i] - plain->particles().omega[j]).norm()});
+    }
+    EXPECT_TRUE(std::equal(frozenIds.begin(), frozenIds.end(), p.id.begin()))
+        << "the frozen spheres should have kept their places";
+    EXPECT_GE(reorders, 3u) << "the moving spheres must have been sorted several times";
+    EXPECT_GT(contacts, 100u) << "the thrown spheres must touch the lattice";
+    EXPECT_LE(dx, 1e-10) << "largest position difference, m";
+    EXPECT_LE(dv, 1e-5) << "largest velocity difference, m/s (spin x 1 cm)";
 }
