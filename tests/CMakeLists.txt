@@ -67,9 +67,12 @@ percolationTest(checkpointIntegrityTest unit unit/CheckpointIntegrityTest.cpp)
 # The mutation list of tests/mutants/run (a check of the tests, run by hand)
 # against the sources: every mutant's line still in its file, once, so that
 # a change of the code cannot leave a mutant pointing at nothing
-add_test(NAME mutation_list_names_lines_that_are_in_the_sources
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mutants/run --check)
-set_tests_properties(mutation_list_names_lines_that_are_in_the_sources PROPERTIES LABELS unit TIMEOUT 60)
+# (not in the mutation run's own scratch copy, which holds no list)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mutants/run)
+    add_test(NAME mutation_list_names_lines_that_are_in_the_sources
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mutants/run --check)
+    set_tests_properties(mutation_list_names_lines_that_are_in_the_sources PROPERTIES LABELS unit TIMEOUT 60)
+endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/coupled/CMakeLists.txt)
     add_subdirectory(coupled)
