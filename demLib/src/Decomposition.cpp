@@ -1653,39 +1653,22 @@ void DecomposedSystem::gatherMobileInto(System& view) const
 
 void DecomposedSystem::setExternalForces(const System& view)
 {
-    // the view holds every particle, in the order of the ids
+    // each own particle's force from the view, found by id (the view's
+    // index of the ids is kept while its particle set and order are: no
+    // table of a frozen bed's 10^5 ids made at every outer step)
     System& L = *local_;
-    const std::vector<std::int64_t>& ids = view.p_.id;
-    const bool sorted = std::is_sorted(ids.begin(), ids.end());
-    std::unordered_map<std::int64_t, std::size_t> at;
-    if (!sorted)
-    {
-        for (std::size_t i = 0; i < ids.size(); ++i)
-        {
-            at.emplace(ids[i], i);
-        }
-    }
     for (std::size_t i = 0; i < L.p_.size(); ++i)
     {
         if (L.frozen_[i] >= 2)
         {
             continue;
         }
-        std::size_t k;
-        if (sorted)
+        const long k = view.indexOfId(L.p_.id[i]);
+        if (k < 0)
         {
-            const auto it = std::lower_bound(ids.begin(), ids.end(), L.p_.id[i]);
-            if (it == ids.end() || *it != L.p_.id[i])
-            {
-                throw SimulationError("decomposed run: particle " + std::to_string(L.p_.id[i]) + " is not in the view");
-            }
-            k = std::size_t(it - ids.begin());
+            throw SimulationError("decomposed run: particle " + std::to_string(L.p_.id[i]) + " is not in the view");
         }
-        else
-        {
-            k = at.at(L.p_.id[i]);
-        }
-        L.p_.externalForce[i] = view.p_.externalForce[k];
+        L.p_.externalForce[i] = view.p_.externalForce[std::size_t(k)];
     }
 }
 
