@@ -125,10 +125,18 @@ void System::applyExits()
         return;
     }
     const std::size_t n = p_.size();
+    // A sub-domain's ghosts (frozen flag 2 and 3) leave with their owner:
+    // the owner records the exit, and the ghosts go after it
+    // (DecomposedSystem::afterExits). Tested here, a ghost below the plane
+    // in a step with an own exit would be recorded twice.
+    const auto leaves = [&](std::size_t i)
+    {
+        return frozen_[i] < 2 && exitGroup_[std::size_t(p_.group[i])] && (p_.x[i] - exit_.point).dot(exit_.normal) < 0;
+    };
     bool any = false;
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (exitGroup_[std::size_t(p_.group[i])] && (p_.x[i] - exit_.point).dot(exit_.normal) < 0)
+        if (leaves(i))
         {
             any = true;
             break;
@@ -141,7 +149,7 @@ void System::applyExits()
     removed_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (exitGroup_[std::size_t(p_.group[i])] && (p_.x[i] - exit_.point).dot(exit_.normal) < 0)
+        if (leaves(i))
         {
             removed_[i] = 1;
             exits_.push_back({p_.id[i], p_.group[i], time_, p_.x[i], p_.v[i]});

@@ -231,6 +231,79 @@ TEST(Decomposition, RedistributionsGoToTheNearRanksOnly)
     EXPECT_EQ(stats[1].redistributionMessages, std::size_t(2 * stats[1].redistributions));
 }
 
+// The exit plane across both boxes: a layer of fines at rest on a square
+// grid (4 mm apart, the column cut along its axis between two rows) falls
+// through the exit plane in one step, so that each half has own fines
+// leaving and, near the cut, ghosts of the other half's below the plane.
+// Each exit is recorded once, by the particle's owner, and the exits are
+// the serial run's (the same ids, the same times).
+TEST(Decomposition, FinesLeavingNearTheCutAreRecordedOnceByTheirOwner)
+{
+    const auto layer = []
+    {
+        auto s = demTest::sievedColumnOf(demTest::simulation(Vec3(0, 0, -9.81), 0, dem::RollingModel::epsd),
+            {demTest::sievedColumnPacking(), demTest::group("fines", "glass", 0.002)}, {"fines"});
+        for (int a = 0; a < 16; ++a)
+        {
+            for (int b = 0; b < 16; ++b)
+            {
+                const Vec3 x(-0.03 + 0.004 * a, -0.03 + 0.004 * b, -0.01);
+                if (x.head<2>().norm() < 0.035)
+                {
+                    s->addParticle(1, 0.002, x);
+                }
+            }
+        }
+        return s;
+    };
+    // 0.045 s of free fall to the plane 1 cm below
+    auto serial = layer();
+    const long steps = long(std::ceil(0.06 / serial->timeStep()));
+    const std::size_t fines = serial->particles().size();
+    serial->step(steps);
+    ASSERT_EQ(serial->exits().size(), fines) << "every fine leaves";
+    std::map<std::int64_t, double> ref;
+    for (const dem::ExitEvent& e : serial->exits())
+    {
+        ref[e.id] = e.time;
+    }
+    std::vector<dem::ExitEvent> exits;
+    dem::runInProcess(2,
+        [&](dem::Communicator& comm)
+        {
+            auto s = layer();
+            const dem::Bisection halves =
+                dem::Bisection::slabs(0, {0.0}, s->simulation().domainMin, s->simulation().domainMax);
+            dem::DecomposedSystem d(comm, *s, halves);
+            s.reset();
+            d.step(steps);
+            const auto all = d.gatherExits();
+            if (comm.rank() == 0)
+            {
+                exits = all;
+            }
+        });
+    std::map<std::int64_t, int> times;
+    for (const dem::ExitEvent& e : exits)
+    {
+        ++times[e.id];
+    }
+    std::size_t twice = 0;
+    for (const auto& [id, k] : times)
+    {
+        twice += k > 1 ? 1 : 0;
+    }
+    std::printf("serial: %zu fines, %zu exits; 2 halves: %zu exits of %zu fines, %zu recorded more than once\n", fines,
+        ref.size(), exits.size(), times.size(), twice);
+    EXPECT_EQ(twice, 0u);
+    EXPECT_EQ(exits.size(), ref.size());
+    for (const dem::ExitEvent& e : exits)
+    {
+        ASSERT_EQ(ref.count(e.id), 1u) << "particle " << e.id << " left the divided run only";
+        EXPECT_EQ(e.time, ref.at(e.id)) << "particle " << e.id;
+    }
+}
+
 // Every pair of particles closer than r_i + r_j + skin (but two frozen) is
 // in the neighbour list of the sub-domain that owns either, whichever box
 // the other is in: the sets of pairs of each sub-domain's own particles
