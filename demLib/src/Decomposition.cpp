@@ -117,8 +117,25 @@ Bisection::Bisection(const Vec3& lo, const Vec3& hi)
     boxes_.push_back({lo, hi});
 }
 
-Bisection Bisection::recursive(
-    const std::vector<Vec3>& x, const std::vector<double>& weight, int parts, const Vec3& lo, const Vec3& hi)
+int Bisection::fallAxisOf(const Vec3& g)
+{
+    if (g == Vec3::Zero())
+    {
+        return -1;
+    }
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+    {
+        if (std::abs(g[a]) > std::abs(g[axis]))
+        {
+            axis = a;
+        }
+    }
+    return axis;
+}
+
+Bisection Bisection::recursive(const std::vector<Vec3>& x, const std::vector<double>& weight, int parts,
+    const Vec3& lo, const Vec3& hi, int fallAxis)
 {
     if (parts < 1)
     {
@@ -133,12 +150,16 @@ Bisection Bisection::recursive(
     b.boxes_.clear();
     std::vector<std::size_t> index(x.size());
     std::iota(index.begin(), index.end(), std::size_t(0));
-    b.split(x, weight, index, 0, x.size(), parts, DomainBox{lo, hi});
+    if (fallAxis < -1 || fallAxis > 2)
+    {
+        throw ParameterError("fallAxis", "must be -1, 0, 1 or 2, got " + std::to_string(fallAxis));
+    }
+    b.split(x, weight, index, 0, x.size(), parts, DomainBox{lo, hi}, fallAxis);
     return b;
 }
 
 int Bisection::split(const std::vector<Vec3>& x, const std::vector<double>& w, std::vector<std::size_t>& index,
-    std::size_t begin, std::size_t end, int parts, const DomainBox& box)
+    std::size_t begin, std::size_t end, int parts, const DomainBox& box, int fallAxis)
 {
     const int me = int(nodes_.size());
     nodes_.emplace_back();
@@ -150,13 +171,18 @@ int Bisection::split(const std::vector<Vec3>& x, const std::vector<double>& w, s
     }
     const int lowerParts = parts / 2;
     const Vec3 extent = box.hi - box.lo;
-    int axis = 0;
-    for (int a = 1; a < 3; ++a)
+    // the longest side across gravity, unless the box is much longer along it
+    int axis = -1;
+    for (int a = 0; a < 3; ++a)
     {
-        if (extent[a] > extent[axis])
+        if (a != fallAxis && (axis < 0 || extent[a] > extent[axis]))
         {
             axis = a;
         }
+    }
+    if (fallAxis >= 0 && extent[fallAxis] > fallCutRatio * extent[axis])
+    {
+        axis = fallAxis;
     }
     // the points along the axis (ties by index: the same order everywhere)
     std::sort(index.begin() + std::ptrdiff_t(begin), index.begin() + std::ptrdiff_t(end),
@@ -197,8 +223,8 @@ int Bisection::split(const std::vector<Vec3>& x, const std::vector<double>& w, s
     {
         ++mid;
     }
-    const int l = split(x, w, index, begin, mid, lowerParts, lower);
-    const int u = split(x, w, index, mid, end, parts - lowerParts, upper);
+    const int l = split(x, w, index, begin, mid, lowerParts, lower, fallAxis);
+    const int u = split(x, w, index, mid, end, parts - lowerParts, upper, fallAxis);
     Node& n = nodes_[std::size_t(me)];
     n.axis = axis;
     n.cut = cut;
@@ -341,7 +367,8 @@ DecomposedSystem::DecomposedSystem(Communicator& comm, const System& serial, dou
     {
         w[i] = serial.frozen_[i] ? frozenWeight_ : 1.0;
     }
-    division_ = Bisection::recursive(serial.p_.x, w, comm.size(), serial.sim_.domainMin, serial.sim_.domainMax);
+    division_ = Bisection::recursive(serial.p_.x, w, comm.size(), serial.sim_.domainMin, serial.sim_.domainMax,
+        Bisection::fallAxisOf(serial.sim_.gravity));
     setUp(serial);
 }
 
@@ -795,7 +822,8 @@ bool DecomposedSystem::maybeRebalance()
             weight.push_back(rd.get<double>());
         }
     }
-    division_ = Bisection::recursive(x, weight, nRanks, L.sim_.domainMin, L.sim_.domainMax);
+    division_ = Bisection::recursive(
+        x, weight, nRanks, L.sim_.domainMin, L.sim_.domainMax, Bisection::fallAxisOf(L.sim_.gravity));
     ++stats_.rebalances;
     return true;
 }

@@ -22,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -724,6 +725,51 @@ TEST(Decomposition, BisectionBalancesTheWeightsAndTilesTheDomain)
     EXPECT_EQ(s.owner(Vec3(0, 0, 0.3)), 1);
     EXPECT_EQ(s.owner(Vec3(0, 0, 0.5)), 2);
     EXPECT_THROW(dem::Bisection::slabs(2, {0.4, 0.2}, lo, hi), dem::ParameterError);
+}
+
+// Fines falling through a bed cross every cut across gravity and a cut
+// along it by their lateral spread only: a box is cut along gravity (its
+// longest side across it) unless it is more than four times as tall as
+// wide. The furnace sector (0.5 x 0.5 x 1.33 m) is cut into columns, a
+// slender column (0.2 x 0.2 x 1 m) into slabs, as is every box without
+// gravity (along its longest side).
+TEST(Decomposition, BoxesAreCutAlongGravityUnlessFourTimesTallerThanWide)
+{
+    EXPECT_EQ(dem::Bisection::fallAxisOf(Vec3(0, 0, -9.81)), 2);
+    EXPECT_EQ(dem::Bisection::fallAxisOf(Vec3(9.81, 0.5, 0)), 0);
+    EXPECT_EQ(dem::Bisection::fallAxisOf(Vec3::Zero()), -1);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto cutAxes = [&](const Vec3& lo, const Vec3& hi, int parts, int fallAxis)
+    {
+        std::vector<Vec3> x;
+        for (int i = 0; i < 4000; ++i)
+        {
+            x.push_back(lo + (hi - lo).cwiseProduct(Vec3(u(rng), u(rng), u(rng))));
+        }
+        const dem::Bisection b = dem::Bisection::recursive(x, std::vector<double>(x.size(), 1.0), parts, lo, hi, fallAxis);
+        // the axes along which the boxes are shorter than the domain
+        std::array<bool, 3> cut{};
+        for (const dem::DomainBox& box : b.boxes())
+        {
+            for (int a = 0; a < 3; ++a)
+            {
+                cut[std::size_t(a)] = cut[std::size_t(a)] || (box.hi - box.lo)[a] < (hi - lo)[a] - 1e-12;
+            }
+        }
+        return cut;
+    };
+    const Vec3 sectorLo(-0.25, -0.25, -0.05), sectorHi(0.25, 0.25, 1.279);
+    EXPECT_EQ(cutAxes(sectorLo, sectorHi, 2, 2), (std::array<bool, 3>{true, false, false}));
+    EXPECT_EQ(cutAxes(sectorLo, sectorHi, 4, 2), (std::array<bool, 3>{true, true, false}));
+    // 4 columns of 0.25 x 0.25 x 1.33 m (5.3 times taller than wide), each then halved in height
+    EXPECT_EQ(cutAxes(sectorLo, sectorHi, 8, 2), (std::array<bool, 3>{true, true, true}));
+    EXPECT_EQ(cutAxes(sectorLo, sectorHi, 2, -1), (std::array<bool, 3>{false, false, true}));
+    // gravity along x: the sector lying on its side is cut along z (its longest side across gravity)
+    EXPECT_EQ(cutAxes(Vec3(-0.05, -0.25, -0.25), Vec3(1.279, 0.25, 0.25), 2, 0), (std::array<bool, 3>{false, true, false}));
+    const Vec3 columnLo(-0.1, -0.1, 0.0), columnHi(0.1, 0.1, 1.0);
+    EXPECT_EQ(cutAxes(columnLo, columnHi, 2, 2), (std::array<bool, 3>{false, false, true}));
+    EXPECT_THROW(dem::Bisection::recursive({}, {}, 2, columnLo, columnHi, 3), dem::ParameterError);
 }
 
 // Particles fed into a divided run (DecomposedSystem::insert, as the

@@ -83,8 +83,17 @@ public:
     /// Recursive coordinate bisection of [lo, hi] into parts boxes: each
     /// cut along the box's longest side, where the weights of the points on
     /// either side are in the ratio of the parts on either side.
-    static Bisection recursive(
-        const std::vector<Vec3>& x, const std::vector<double>& weight, int parts, const Vec3& lo, const Vec3& hi);
+    /// fallAxis (0, 1 or 2; -1: none) is the axis of gravity: a box is cut
+    /// across it only when it is more than fallCutRatio times as long along
+    /// it as along every other axis (particles falling through a bed cross
+    /// a cut across gravity all, one along it by their lateral spread only).
+    static Bisection recursive(const std::vector<Vec3>& x, const std::vector<double>& weight, int parts,
+        const Vec3& lo, const Vec3& hi, int fallAxis = -1);
+    /// How much longer along gravity than across a box must be to be cut
+    /// across gravity (recursive).
+    static constexpr double fallCutRatio = 4.0;
+    /// The axis gravity g points along (its largest component), -1 if g is zero.
+    static int fallAxisOf(const Vec3& g);
     /// Slabs along an axis at the given cuts (ascending): cuts.size() + 1 boxes.
     static Bisection slabs(int axis, const std::vector<double>& cuts, const Vec3& lo, const Vec3& hi);
 
@@ -104,7 +113,7 @@ private:
         int part = -1;
     };
     int split(const std::vector<Vec3>& x, const std::vector<double>& w, std::vector<std::size_t>& index,
-        std::size_t begin, std::size_t end, int parts, const DomainBox& box);
+        std::size_t begin, std::size_t end, int parts, const DomainBox& box, int fallAxis);
     std::vector<Node> nodes_;
     std::vector<DomainBox> boxes_;
 };
