@@ -88,8 +88,8 @@ if (Pstream::parRun())
                " each advances the particles of its box; the whole state is"
                " gathered on every rank after each outer step)"
              : mode == "auto"
-             ? " the DEM divided among the ranks from "
-             + std::to_string(demProperties::demParallelDomainsFrom)
+             ? " the DEM divided among the ranks from the outer step with "
+             + std::to_string(demDict.parallelFrom())
              + " mobile particles per rank on, else on every rank"
                " (simulation.parallel auto)"
              : " the DEM on every rank (simulation.parallel replicated: the"
@@ -105,7 +105,7 @@ if (Pstream::parRun())
     {
         demDomainsPtr.reset
         (
-            new demDomains(demProperties::demParallelDomainsFrom)
+            new demDomains(demDict.parallelFrom())
         );
     }
 }

@@ -151,15 +151,20 @@ cutAt()
         fail "cannot set startFrom latestTime in $dir/system/controlDict"
 }
 
-# setParallelDem dir mode: simulation.parallel of dir's constant/demProperties
-# (domains | replicated), added after the opening brace of simulation
+# setParallelDem dir mode [from]: simulation.parallel of dir's
+# constant/demProperties (domains | replicated | auto), and with from
+# simulation.parallelFrom, added after the opening brace of simulation
 setParallelDem()
 {
-    local file="$1/constant/demProperties" mode="$2"
-    awk -v mode="$mode" '
+    local file="$1/constant/demProperties" mode="$2" from="${3:-}"
+    awk -v mode="$mode" -v from="$from" '
         /^simulation[ \t]*$/ { inSim = 1 }
         { print }
-        inSim && /^[ \t]*\{/ { print "    parallel            " mode ";"; inSim = 0 }
+        inSim && /^[ \t]*\{/ {
+            print "    parallel            " mode ";"
+            if (from != "") print "    parallelFrom        " from ";"
+            inSim = 0
+        }
     ' "$file" > "$file.new" && mv "$file.new" "$file" &&
         grep -q "^    parallel  *$mode;" "$file" ||
         fail "cannot set simulation.parallel $mode in $file"

@@ -30,19 +30,25 @@ Foam::demDomains::~demDomains() = default;
 
 void Foam::demDomains::advance(dem::System& view, long n, long appended)
 {
-    if (!decided_)
+    // auto: replicated while the mobile particles are too few to share,
+    // divided from the outer step they reach the threshold on (a fed bed
+    // starts empty); the view is the same on every rank, so is the choice
+    if (!decided_ || !divided_)
     {
-        decided_ = true;
         const long perRank = long(view.count(-1))/comm_->size();
+        const bool first = !decided_;
+        decided_ = true;
         divided_ = automaticFrom_ <= 0 || perRank >= automaticFrom_;
-        if (automaticFrom_ > 0)
+        if (automaticFrom_ > 0 && (first || divided_))
         {
             Info<< "DEM: simulation.parallel auto: " << label(perRank)
-                << " mobile particles per rank, "
+                << " mobile particles per rank at t = " << view.time()
+                << " s, "
                 << (
                        divided_
-                     ? "the DEM divided among the ranks"
+                     ? "the DEM divided among the ranks from now on"
                      : "every rank advances every particle (replicated)"
+                       " until there are more"
                    )
                 << " (divided from " << label(automaticFrom_)
                 << " mobile per rank on)" << nl << endl;

@@ -38,9 +38,9 @@ namespace Foam
 class demDomains
 {
 public:
-    //- automaticFrom > 0: divide only when the mobile particles at the
-    //  first step are at least automaticFrom per rank (else every rank
-    //  advances every particle, as replicated)
+    //- automaticFrom > 0: every rank advances every particle (as
+    //  replicated) until the mobile particles are at least automaticFrom
+    //  per rank at the start of an outer step; divided from then on
     explicit demDomains(long automaticFrom = 0);
     ~demDomains();
 

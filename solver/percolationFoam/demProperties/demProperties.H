@@ -175,6 +175,7 @@ private:
 
         //- The DEM of a parallel run: auto | domains | replicated
         word parallel_;
+        label parallelFrom_ = label(demParallelDomainsFrom);
         std::vector<dem::MaterialParams> materials_;
         std::vector<dem::GroupParams> groups_;
         std::vector<dem::WallParams> walls_;
@@ -250,8 +251,11 @@ public:
 
         //- The DEM of a parallel run: "domains" (divided among the ranks),
         //- "replicated" (every rank advances every particle) or "auto"
-        //- (domains from demParallelDomainsFrom mobile particles per rank on)
+        //- (domains from parallelFrom() mobile particles per rank on)
         const word& parallelDem() const { return parallel_; }
+        //- simulation.parallelFrom: the mobile particles per rank from
+        //- which auto divides the DEM (default demParallelDomainsFrom)
+        label parallelFrom() const { return parallelFrom_; }
         const std::vector<dem::MaterialParams>& materials() const
         {
             return materials_;

@@ -26,7 +26,7 @@ void Foam::demProperties::readSimulation(const dictionary& dict)
         {
             "gravity", "rollingModel", "timeStep", "rayleighFraction",
             "skinFraction", "domainMin", "domainMax", "maxOverlapFraction",
-            "threads", "spatialSortFrom", "parallel"
+            "threads", "spatialSortFrom", "parallel", "parallelFrom"
         },
         "DEM simulation settings"
     );
@@ -120,6 +120,16 @@ void Foam::demProperties::readSimulation(const dictionary& dict)
         parallel_,
         wordList({"auto", "domains", "replicated"}),
         "DEM mode of a parallel run"
+    );
+    parallelFrom_ =
+        d.getOrDefault<label>("parallelFrom", label(demParallelDomainsFrom));
+    d.require
+    (
+        "parallelFrom",
+        parallelFrom_,
+        parallelFrom_ >= 1,
+        ">= 1 (mobile particles per rank from which parallel auto divides"
+        " the DEM)"
     );
 }
 

@@ -228,6 +228,7 @@ SPECS = [
     ("simulation", "rayleighFraction", S(0, 1, loOpen=True)),
     ("simulation", "skinFraction", S(0, loOpen=True)),
     ("simulation", "spatialSortFrom", L(0)),
+    ("simulation", "parallelFrom", L(1)),
     ("simulation", "domainMin", V()), ("simulation", "domainMax", V()),
     ("simulation", "maxOverlapFraction", S(0, 1, loOpen=True)),
     ("simulation", "threads", L(0, 1024)),

@@ -89,6 +89,9 @@ expectError unknownRollingModel \
 expectError negativeSpatialSort \
     's/^\( *rollingModel *none;\)/\1 spatialSortFrom -5;/' 'spatialSortFrom' \
     "simulation.spatialSortFrom = -5" "valid: >= 0"
+expectError zeroParallelFrom \
+    's/^\( *rollingModel *none;\)/\1 parallelFrom 0;/' 'parallelFrom' \
+    "simulation.parallelFrom = 0" "valid: >= 1"
 # a holdUp dictionary appended, one keyword a line; the profiles' keywords
 holdUpWith="s/^\\(particlesFile .*\\)/\\1\\nholdUp\\n{\\n    group sphere;\\n    zBottom 0;\\n    zTop 0.1;\\n    interval 0.01;"
 expectError holdUpAnnuliWithoutColumn \

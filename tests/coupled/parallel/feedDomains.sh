@@ -15,7 +15,12 @@
 #   - the feed and exit records of the divided run: each particle fed once
 #     in fed.dat, a row of residenceByParticle.dat for each exit, and the
 #     net crossings of the bed's bottom (planeFlux.dat) the exited and
-#     those below the bed at the end.
+#     those below the bed at the end;
+#   - simulation.parallel auto with parallelFrom 20 on 2 ranks: the DEM
+#     replicated while fewer than 40 fines are present (the bed starts
+#     empty), then divided from the outer step that has them (the log says
+#     when: about 0.08 s), with balance 0 in every row and the mean
+#     hold-up within 5 % of the serial run's.
 #
 #   feedDomains.sh [runDir]     runDir: where the runs go (default: mktemp)
 #------------------------------------------------------------------------------
@@ -69,4 +74,24 @@ awk 'FNR == 1 { f++ }
          exit (n == fed && !twice && passed == exited && net == exited + below) ? 0 : 1
      }' "$table" "$records/fed.dat" "$records/residenceByParticle.dat" "$records/planeFlux.dat" ||
     fail "2 ranks: the feed, exit or crossing records miss particles (above)"
+# auto: replicated, then divided once the fed fines are 20 a rank
+auto="$(copyCase "$caseDir" "$base/auto")" || exit 1
+setParallelDem "$auto" auto 20
+runRanks "$top" "$auto" 2
+grep -q "^DEM: simulation.parallel auto: 0 mobile particles per rank at t = [0-9.e-]* s, every rank advances every particle" \
+    "$auto/log.percolationFoam" || fail "auto: $auto/log.percolationFoam does not start replicated"
+switch="$(grep -m1 "^DEM: simulation.parallel auto: .* the DEM divided among the ranks from now on" "$auto/log.percolationFoam")" ||
+    fail "auto: $auto/log.percolationFoam never divides the DEM"
+ts="$(sed -n 's/.* at t = \([^ ]*\) s,.*/\1/p' <<< "$switch")"
+awk -v t="$ts" 'BEGIN { exit !(t >= 0.075 && t < 0.2) }' || fail "auto: divided at t = $ts s (expected from about 0.08 s, the 40th fine)"
+grep -q "^DEM sub-domains (simulation.parallel domains)" "$auto/log.percolationFoam" ||
+    fail "auto: $auto/log.percolationFoam does not report the DEM's sub-domains"
+autoTable="$auto/postProcessing/holdUp/0/holdUp.dat"
+awk '!/^#/ { ++rows; if ($10 != 0) { printf "row t = %s: balance %s\n", $1, $10; bad = 1 } }
+    END { if (rows < 80) { print "only " rows " rows"; bad = 1 }; exit bad }' "$autoTable" ||
+    fail "auto: particles lost or made (above)"
+ma="$(meanInBed "$autoTable")"
+awk -v a="$ms" -v b="$ma" 'BEGIN { d = (b - a) / a; if (d < 0) d = -d; exit !(a > 0 && d <= 0.05) }' ||
+    fail "auto: mean hold-up $ma against $ms serially (limit 5 %)"
+echo "2 ranks, auto from 20 a rank: replicated, then divided at t = $ts s; balance 0 in every row; mean hold-up from 0.4 s $ma against $ms serially (limit 5 %)"
 echo "PASS"
