@@ -329,15 +329,13 @@ struct DecomposedSystem::Hook : detail::DomainHook
 namespace
 {
 
-/// Every per-particle array of the state of particle i (the checkpoint's
-/// arrays: those of Particles, the position at the build, the frozen flag,
-/// the wall histories) appended to a message.
-/// v with the elements whose keep flag is set only (kept of them), in their order.
+/// v with the elements whose keep flag is set only (kept of them), in their
+/// order; every element before first is kept (those stay where they are).
 template<class V>
-void keepMarked(V& v, const std::vector<char>& keep, std::size_t kept)
+void keepMarked(V& v, const std::vector<char>& keep, std::size_t kept, std::size_t first = 0)
 {
-    std::size_t o = 0;
-    for (std::size_t i = 0; i < keep.size(); ++i)
+    std::size_t o = first;
+    for (std::size_t i = first; i < keep.size(); ++i)
     {
         if (keep[i])
         {
@@ -347,6 +345,9 @@ void keepMarked(V& v, const std::vector<char>& keep, std::size_t kept)
     v.resize(kept);
 }
 
+/// Every per-particle array of the state of particle i (the checkpoint's
+/// arrays: those of Particles, the position at the build, the frozen flag,
+/// the wall histories) appended to a message.
 template<class S>
 void packParticle(Writer& w, S& forEach, std::size_t i)
 {
@@ -926,7 +927,7 @@ void DecomposedSystem::redistribute()
     // the contact histories of the pairs of the particles sent, on the own one
     std::vector<std::vector<PairHistory>> histTo(static_cast<std::size_t>(nRanks));
     const NeighbourList& NL = *L.list_;
-    for (std::size_t i = 0; i + 1 < NL.start.size(); ++i)
+    for (std::size_t i : NL.rows) // the rows with entries (not a frozen packing's empty ones)
     {
         for (std::size_t k = NL.start[i]; k < NL.start[i + 1]; ++k)
         {
@@ -1056,7 +1057,12 @@ void DecomposedSystem::redistribute()
                 newIndex[i] = long(m++);
             }
         }
-        const auto compact = [&](auto& v) { keepMarked(v, stays, m); };
+        // the particles before the first one that goes keep their places
+        // (a frozen packing in front of its fines: the compaction at the
+        // cost of the particles from there on)
+        const std::size_t first =
+            std::size_t(std::find(stays.begin(), stays.end(), char(0)) - stays.begin());
+        const auto compact = [&](auto& v) { keepMarked(v, stays, m, first); };
         L.forEachStateArray(compact);
         L.forEachDerivedArray(compact);
         L.list_->renumber(newIndex, m);
