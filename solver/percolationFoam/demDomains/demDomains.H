@@ -11,8 +11,10 @@ Description
     in a serial run: the mobile particles' state only, the frozen ones
     staying in the view as they are (their contact forces gathered before
     an output). The decomposition is made from the view at the first
-    step; particles fed into the view later join the sub-domains where
-    they are (dem::DecomposedSystem::insert).
+    step (with simulation.parallel auto: at the first outer step that
+    starts with parallelFrom mobile particles a rank; before it every rank
+    advances the view itself); particles fed into the view later join the
+    sub-domains where they are (dem::DecomposedSystem::insert).
 
     After an outer step the view has every particle's state but not the
     neighbour list and contact histories (their gathering and the view's
