@@ -1032,8 +1032,12 @@ void DecomposedSystem::redistribute()
 
     // what stays, compacted (the list renumbered with it: the histories of
     // its pairs kept, the cells of a frozen packing too), then what came:
-    // own particles from every rank in the order of the ranks, the ghosts
-    const bool compacted = !full && std::find(stays.begin(), stays.end(), char(0)) != stays.end();
+    // own particles from every rank in the order of the ranks, the ghosts.
+    // The particles before the first one that goes keep their places (a
+    // frozen packing in front of its fines: the compaction at the cost of
+    // the particles from there on)
+    const std::size_t first = std::size_t(std::find(stays.begin(), stays.end(), char(0)) - stays.begin());
+    const bool compacted = !full && first < n;
     if (full || compacted || appended > 0)
     {
         ++L.layout_;
@@ -1048,20 +1052,13 @@ void DecomposedSystem::redistribute()
     }
     else if (compacted)
     {
-        newIndex.assign(n, -1);
-        std::size_t m = 0;
-        for (std::size_t i = 0; i < n; ++i)
+        newIndex.resize(n);
+        std::iota(newIndex.begin(), newIndex.begin() + std::ptrdiff_t(first), 0L);
+        std::size_t m = first;
+        for (std::size_t i = first; i < n; ++i)
         {
-            if (stays[i])
-            {
-                newIndex[i] = long(m++);
-            }
+            newIndex[i] = stays[i] ? long(m++) : -1;
         }
-        // the particles before the first one that goes keep their places
-        // (a frozen packing in front of its fines: the compaction at the
-        // cost of the particles from there on)
-        const std::size_t first =
-            std::size_t(std::find(stays.begin(), stays.end(), char(0)) - stays.begin());
         const auto compact = [&](auto& v) { keepMarked(v, stays, m, first); };
         L.forEachStateArray(compact);
         L.forEachDerivedArray(compact);

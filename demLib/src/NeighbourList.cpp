@@ -17,6 +17,26 @@ constexpr std::size_t npos = static_cast<std::size_t>(-1);
 using detail::cellKey;
 using detail::LevelGrid;
 
+/// Entries [b, e) of a row sorted by partner, their histories with them
+/// (insertion sort: a row holds a few entries).
+void sortRow(std::vector<int>& nbr, std::vector<ContactHistory>& hist, std::size_t b, std::size_t e)
+{
+    for (std::size_t a = b + 1; a < e; ++a)
+    {
+        const int key = nbr[a];
+        const ContactHistory hk = hist[a];
+        std::size_t c = a;
+        while (c > b && nbr[c - 1] > key)
+        {
+            nbr[c] = nbr[c - 1];
+            hist[c] = hist[c - 1];
+            --c;
+        }
+        nbr[c] = key;
+        hist[c] = hk;
+    }
+}
+
 } // namespace
 
 void NeighbourList::clear()
@@ -609,21 +629,7 @@ void NeighbourList::permute(const std::vector<long>& newIndex, std::size_t first
             nb[o] = int(newIndex[std::size_t(nbr[k])]);
             h[o] = hist[k];
         }
-        // insertion sort: a row holds a few entries
-        for (std::size_t a = s[r] + 1; a < o; ++a)
-        {
-            const int key = nb[a];
-            const ContactHistory hk = h[a];
-            std::size_t b = a;
-            while (b > s[r] && nb[b - 1] > key)
-            {
-                nb[b] = nb[b - 1];
-                h[b] = h[b - 1];
-                --b;
-            }
-            nb[b] = key;
-            h[b] = hk;
-        }
+        sortRow(nb, h, s[r], o);
     }
     start.swap(s);
     nbr.swap(nb);
@@ -669,24 +675,6 @@ void NeighbourList::permuteFrom(const std::vector<long>& newIndex, std::size_t f
         clear();
         return;
     }
-    const auto sortRow = [this](std::size_t b, std::size_t e)
-    {
-        // insertion sort: a row holds a few entries
-        for (std::size_t a = b + 1; a < e; ++a)
-        {
-            const int key = nbr[a];
-            const ContactHistory hk = hist[a];
-            std::size_t c = a;
-            while (c > b && nbr[c - 1] > key)
-            {
-                nbr[c] = nbr[c - 1];
-                hist[c] = hist[c - 1];
-                --c;
-            }
-            nbr[c] = key;
-            hist[c] = hk;
-        }
-    };
     // the rows before first stay; their partners from first on renumbered
     const std::size_t keep = std::min(first, n);
     for (std::size_t i : rows)
@@ -706,7 +694,7 @@ void NeighbourList::permuteFrom(const std::vector<long>& newIndex, std::size_t f
         }
         if (changed)
         {
-            sortRow(start[i], start[i + 1]);
+            sortRow(nbr, hist, start[i], start[i + 1]);
         }
     }
     // the rows from first on in the new order (counting sort), after them
@@ -744,7 +732,7 @@ void NeighbourList::permuteFrom(const std::vector<long>& newIndex, std::size_t f
     std::copy(s.begin(), s.end(), start.begin() + std::ptrdiff_t(keep));
     for (std::size_t r = keep; r < total; ++r)
     {
-        sortRow(start[r], start[r + 1]);
+        sortRow(nbr, hist, start[r], start[r + 1]);
     }
     // the rows with entries: those before first, then the moved ones
     rows.erase(std::lower_bound(rows.begin(), rows.end(), keep), rows.end());
