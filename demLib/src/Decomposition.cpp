@@ -661,12 +661,14 @@ void DecomposedSystem::insert(const System& view, std::size_t first)
         canLeave += L.exitGroup_[std::size_t(L.p_.group[i])] ? 1 : 0;
     }
     L.exits_.reserve(L.exits_.size() + canLeave);
-    // as at a rebuild in a step: the particles where they belong, the
-    // lists, the histories of the pairs that moved; then the forces
+    // the coupling's forces on the particles this rank owns now (they go
+    // with those that change owner); then as at a rebuild in a step: the
+    // particles where they belong, the lists, the histories of the pairs
+    // that moved; then the forces
+    setExternalForces(view);
     redistribute();
     L.rebuildNeighbours();
     afterRebuild();
-    setExternalForces(view);
     L.computeForces(0.0, false);
     L.forcesValid_ = true;
 }
@@ -1506,14 +1508,16 @@ void DecomposedSystem::packOwn(bool histories, std::vector<char>& mine) const
     }
 }
 
-void DecomposedSystem::assemble(System& s, const std::vector<std::vector<char>>& in, bool histories) const
+void DecomposedSystem::assemble(
+    System& s, const std::vector<std::vector<char>>& in, bool histories, std::vector<int>* owners) const
 {
     s.forEachStateArray([](auto& v) { v.clear(); });
     s.forEachDerivedArray([](auto& v) { v.clear(); });
     std::vector<PairHistory> all;
-    for (const auto& m : in)
+    std::vector<int> from;
+    for (std::size_t r = 0; r < in.size(); ++r)
     {
-        Reader rd{m};
+        Reader rd{in[r]};
         const std::uint64_t count = rd.get<std::uint64_t>();
         for (std::uint64_t c = 0; c < count; ++c)
         {
@@ -1524,6 +1528,7 @@ void DecomposedSystem::assemble(System& s, const std::vector<std::vector<char>>&
                     v.push_back(rd.get<T>());
                 });
         }
+        from.resize(s.p_.size(), int(r));
         const std::uint64_t n = rd.get<std::uint64_t>();
         for (std::uint64_t c = 0; c < n; ++c)
         {
@@ -1544,6 +1549,14 @@ void DecomposedSystem::assemble(System& s, const std::vector<std::vector<char>>&
             }
             v.swap(copy);
         });
+    if (owners)
+    {
+        owners->resize(order.size());
+        for (std::size_t k = 0; k < order.size(); ++k)
+        {
+            (*owners)[k] = from[order[k]];
+        }
+    }
     s.resetDerivedArrays();
     s.chooseThreads();
     takeClock(s);
@@ -1579,7 +1592,7 @@ void DecomposedSystem::gatherInto(System& view, bool histories) const
     local_->refreshFrozenContactForces(); // of the own frozen particles, from this rank's pairs
     packOwn(histories, packed_);
     comm_.allGather(packed_, gathered_);
-    assemble(view, gathered_, histories);
+    assemble(view, gathered_, histories, &viewOwner_);
     gatherCounters(view);
 }
 
@@ -1636,9 +1649,11 @@ void DecomposedSystem::gatherMobileInto(System& view) const
     const std::size_t n = view.p_.size();
     std::vector<char>& seen = view.removed_;
     seen.assign(n, 0);
+    viewOwner_.assign(n, -1);
     std::size_t received = 0;
-    for (const auto& m : gathered_)
+    for (std::size_t from = 0; from < gathered_.size(); ++from)
     {
+        const auto& m = gathered_[from];
         Reader rd{m};
         const std::uint64_t count = rd.get<std::uint64_t>();
         for (std::uint64_t c = 0; c < count; ++c)
@@ -1657,6 +1672,7 @@ void DecomposedSystem::gatherMobileInto(System& view) const
                     v[std::size_t(k)] = rd.get<T>();
                 });
             seen[std::size_t(k)] = 1;
+            viewOwner_[std::size_t(k)] = int(from);
             ++received;
         }
     }
@@ -1667,10 +1683,17 @@ void DecomposedSystem::gatherMobileInto(System& view) const
     {
         seen[i] = seen[i] || view.frozen_[i] ? 1 : 0;
         kept += std::size_t(seen[i]);
+        if (view.frozen_[i])
+        {
+            // a frozen particle stays with the owner of its box while the
+            // division stands (redistribute)
+            viewOwner_[i] = division_.owner(view.p_.x[i]);
+        }
     }
     if (kept < n)
     {
         view.forEachStateArray([&](auto& v) { keepMarked(v, seen, kept); });
+        keepMarked(viewOwner_, seen, kept);
         ++view.layout_;
     }
     view.removed_.clear();

@@ -170,7 +170,13 @@ int main(int argc, char *argv[])
 
         if (gas.valid())
         {
-            gas->evolve(demSystem);
+            gas->evolve
+            (
+                demSystem,
+                demDomainsPtr
+              ? demDomainsPtr->forceOwners(demSystem, demFed)
+              : nullptr
+            );
         }
 
         #include "evolveDem.H"

@@ -106,6 +106,19 @@
         }
         demParts.emplace_back("other", max(scalar(0), demLoopWall - accounted));
     }
+    if (gas.valid() && Pstream::parRun())
+    {
+        // The coupling's messages of each rank
+        List<scalar> bytes(Pstream::nProcs(), scalar(0));
+        bytes[Pstream::myProcNo()] = gas->couplingBytesPerStep();
+        Pstream::gatherList(bytes);
+        Info<< "Parallel coupling: kB sent per gas step by each rank:";
+        forAll(bytes, r)
+        {
+            Info<< " " << bytes[r]/1024;
+        }
+        Info<< nl << endl;
+    }
     Info<< "Wall time of the time loop " << demLoopWall << " s:";
     for (const auto& part : demParts)
     {

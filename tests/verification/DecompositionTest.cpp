@@ -998,3 +998,137 @@ TEST(Decomposition, FedParticlesJoinTheSubdomainsAndFollowTheSerialRun)
         EXPECT_LE(dv, std::max(100 * growthV, 1e-15 * vMax)) << n << " sub-domains";
     }
 }
+
+// The coupling sets each particle's external force on the rank that owns
+// it only (viewOwners: a mobile particle's sender at the last gather of the
+// mobile ones, a frozen one's box, every particle's sender at the last
+// gather of all; a particle fed since: its box's; the solver's gas then
+// sends a force to its owner only): the fed frozen bed with beads, forces
+// that differ by particle and outer step, every other rank's copy of the
+// force set to 1 N (10^4 times a fine's weight). One sub-domain is the
+// serial run bit for bit; the run is bit for bit the one whose ranks all
+// set every force, on 2 and 3 sub-domains, with
+// particles changing owner at the feeds' redistributions (where the forces
+// go with them) and in the steps between.
+TEST(Decomposition, ForcesSetByTheOwnersAloneDriveTheRunAsForcesSetEverywhere)
+{
+    const auto force = [](std::int64_t id, int k)
+    { return Vec3(0, 1e-5 * double((id + k) % 3 - 1), 2e-5 * double((id + k) % 5 - 2)); };
+    constexpr int outerSteps = 2 * feeds;
+    constexpr long steps = 200;
+    // the serial run: every force set before each outer step
+    auto serial = frozenBedWithBeads();
+    for (std::size_t i = 0; i < serial->particles().size(); ++i)
+    {
+        serial->particles().externalForce[i] = force(serial->particles().id[i], -1);
+    }
+    serial->step(steps);
+    for (int k = 0; k < outerSteps; ++k)
+    {
+        if (k % 2 == 1)
+        {
+            feedFines(*serial, k / 2);
+        }
+        dem::Particles& p = serial->particles();
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            p.externalForce[i] = force(p.id[i], k);
+        }
+        serial->step(steps);
+    }
+    const auto ref = byId(serial->particles());
+    for (int n : {1, 2, 3})
+    {
+        std::array<std::map<std::int64_t, State>, 2> result;
+        std::array<std::map<std::int64_t, Vec3>, 2> externalForce;
+        std::size_t elsewhere = 0;
+        for (int ownersOnly : {0, 1})
+        {
+            std::mutex m;
+            dem::runInProcess(n,
+                [&](dem::Communicator& comm)
+                {
+                    auto view = frozenBedWithBeads();
+                    // the first division: every rank sets every force (the
+                    // owners are not known before it)
+                    for (std::size_t i = 0; i < view->particles().size(); ++i)
+                    {
+                        view->particles().externalForce[i] = force(view->particles().id[i], -1);
+                    }
+                    dem::DecomposedSystem dom(comm, *view);
+                    // particles up to two skins out of their box stay
+                    // with their owner until a full redistribution (the
+                    // first feed's and the boulders'): many change owner
+                    // then
+                    dom.setSlack(2.0);
+                    dom.step(steps);
+                    dom.gatherMobileInto(*view);
+                    std::size_t notMine = 0;
+                    for (int k = 0; k < outerSteps; ++k)
+                    {
+                        const std::size_t fed = k % 2 == 1 ? feedFines(*view, k / 2) : 0;
+                        dem::Particles& p = view->particles();
+                        const std::vector<int>& owners = dom.viewOwners();
+                        EXPECT_EQ(owners.size() + fed, p.size()) << "an owner for each particle gathered";
+                        for (std::size_t i = 0; i < p.size(); ++i)
+                        {
+                            const int owner = i < owners.size() ? owners[i] : dom.division().owner(p.x[i]);
+                            const bool mine = owner == comm.rank();
+                            notMine += mine ? 0 : 1;
+                            p.externalForce[i] = mine || !ownersOnly ? force(p.id[i], k) : Vec3(0, 0, 1.0);
+                        }
+                        if (fed > 0)
+                        {
+                            dom.insert(*view, p.size() - fed);
+                        }
+                        else
+                        {
+                            dom.setExternalForces(*view);
+                        }
+                        dom.step(steps);
+                        // the solver's view: the mobile particles, or all
+                        // (before an output; ordered by id)
+                        if (k % 3 == 2)
+                        {
+                            dom.gatherInto(*view, false);
+                        }
+                        else
+                        {
+                            dom.gatherMobileInto(*view);
+                        }
+                    }
+                    const dem::Particles all = dom.gather();
+                    std::lock_guard<std::mutex> lock(m);
+                    if (comm.rank() == 0)
+                    {
+                        result[std::size_t(ownersOnly)] = byId(all);
+                        for (std::size_t i = 0; i < all.size(); ++i)
+                        {
+                            externalForce[std::size_t(ownersOnly)][all.id[i]] = all.externalForce[i];
+                        }
+                    }
+                    elsewhere += notMine;
+                });
+        }
+        ASSERT_GT(result[0].size(), std::size_t(feeds * 30)) << "the feeds placed their fines";
+        if (n == 1)
+        {
+            // one sub-domain is the serial run, the forces of every outer
+            // step included
+            const auto [dx, dv] = difference(result[1], ref);
+            std::printf("1 sub-domain against the serial run: dx %.3g m, dv %.3g m/s\n", dx, dv);
+            EXPECT_EQ(dx, 0.0);
+            EXPECT_EQ(dv, 0.0);
+            continue;
+        }
+        EXPECT_GT(elsewhere, 1000u) << n << " sub-domains: most forces set on one rank only";
+        const auto [dx, dv] = difference(result[1], result[0]);
+        std::printf("%d sub-domains, %zu particles: forces set by the owners alone against everywhere: dx %.3g m, dv %.3g m/s\n",
+            n, result[0].size(), dx, dv);
+        EXPECT_EQ(dx, 0.0) << n << " sub-domains";
+        EXPECT_EQ(dv, 0.0) << n << " sub-domains";
+        // the forces the outputs write (the frozen particles' too: a
+        // checkpoint gathers them from their owners)
+        EXPECT_TRUE(externalForce[1] == externalForce[0]) << n << " sub-domains";
+    }
+}

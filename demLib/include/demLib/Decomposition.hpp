@@ -209,6 +209,11 @@ public:
     /// at the cost of the mobile particles; gatherInto before an output
     /// (collective).
     void gatherMobileInto(System& view) const;
+    /// After gatherMobileInto or gatherInto: the rank that owns each particle of the view
+    /// (by the view's index): a mobile particle's sender, a frozen one's
+    /// box. The rank whose setExternalForces (or insert) sets its external
+    /// force at the next step (a particle inserted then goes to its box's).
+    const std::vector<int>& viewOwners() const { return viewOwner_; }
     /// The external forces (the coupling's) of the own particles set from
     /// those of view (every particle; found by id).
     void setExternalForces(const System& view);
@@ -251,7 +256,9 @@ private:
     void packOwn(bool histories, std::vector<char>& into) const;
     /// s made of the messages of packOwn: the particles in the order of
     /// the ids, this run's clock and step; with histories the list built.
-    void assemble(System& s, const std::vector<std::vector<char>>& in, bool histories) const;
+    /// owners: the rank each particle came from (by its index in s)
+    void assemble(System& s, const std::vector<std::vector<char>>& in, bool histories,
+        std::vector<int>* owners = nullptr) const;
     /// view's clock, step, skin and next id from this run, its list reset
     void takeClock(System& view) const;
     /// view's exits and contact counters from every rank (collective)
@@ -267,6 +274,7 @@ private:
     // the messages of gatherInto, kept between calls (their memory reused)
     mutable std::vector<char> packed_;
     mutable std::vector<std::vector<char>> gathered_;
+    mutable std::vector<int> viewOwner_;
     std::unique_ptr<detail::DomainHook> hook_;
     /// The ghosts' exchange by id, from the last redistribution:
     /// sendIds_[r] the own mobile particles rank r holds as ghosts,

@@ -59,19 +59,8 @@ void Foam::demDomains::advance(dem::System& view, long n, long appended)
         view.step(n);
         return;
     }
-    // Fed particles join the sub-domains where they are (the division is
-    // made again only at the first step, or when the view's clock has
-    // moved on without them: everything had left)
-    const bool divide =
-        !domain_
-     || (
-            appended > 0
-         && (
-                domain_->stepCount() != view.stepCount()
-             || domain_->time() != view.time()
-            )
-        );
-    if (divide)
+    // Fed particles join the sub-domains where they are
+    if (dividesAnew(view, appended))
     {
         domain_.reset(new dem::DecomposedSystem(*comm_, view));
     }
@@ -92,6 +81,53 @@ void Foam::demDomains::advance(dem::System& view, long n, long appended)
         report();
         reported_ = true;
     }
+}
+
+
+bool Foam::demDomains::dividesAnew
+(
+    const dem::System& view,
+    long appended
+) const
+{
+    // the division is made again only at the first step, or when the
+    // view's clock has moved on without the sub-domains: everything had left
+    return
+        !domain_
+     || (
+            appended > 0
+         && (
+                domain_->stepCount() != view.stepCount()
+             || domain_->time() != view.time()
+            )
+        );
+}
+
+
+const std::vector<int>* Foam::demDomains::forceOwners
+(
+    const dem::System& view,
+    long appended
+)
+{
+    if (!decided_ || !divided_ || dividesAnew(view, appended))
+    {
+        return nullptr;
+    }
+    // the owners at the last gather, and a fed particle's box
+    const std::vector<int>& gathered = domain_->viewOwners();
+    const dem::Particles& p = view.particles();
+    if (gathered.size() + std::size_t(appended) != p.size())
+    {
+        return nullptr;
+    }
+    owners_.assign(gathered.begin(), gathered.end());
+    owners_.reserve(p.size());
+    for (std::size_t i = gathered.size(); i < p.size(); ++i)
+    {
+        owners_.push_back(domain_->division().owner(p.x[i]));
+    }
+    return &owners_;
 }
 
 

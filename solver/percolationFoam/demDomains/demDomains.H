@@ -33,6 +33,7 @@ SourceFiles
 #include "demLib/System.hpp"
 
 #include <memory>
+#include <vector>
 
 namespace Foam
 {
@@ -62,6 +63,12 @@ public:
     //- Whether the DEM is divided (known after the first step)
     bool divided() const { return divided_; }
 
+    //- The rank that advances each particle of the view (by its index) in
+    //  the next advance(view, n, appended), whose view alone needs the
+    //  particle's coupling force; null if every rank's does (the DEM
+    //  replicated or not divided yet, or to be divided again)
+    const std::vector<int>* forceOwners(const dem::System& view, long appended);
+
     //- The counters of this rank's sub-domain (none before the first step)
     const dem::DecompositionStats* stats() const;
 
@@ -77,6 +84,10 @@ private:
     bool divided_ = true;
     //- The view holds the contact histories of the sub-domains' state
     bool viewComplete_ = true;
+    std::vector<int> owners_;
+
+    //- Whether advance(view, n, appended) divides the view anew
+    bool dividesAnew(const dem::System& view, long appended) const;
 };
 
 } // End namespace Foam

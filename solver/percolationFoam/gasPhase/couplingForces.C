@@ -17,7 +17,11 @@
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::gasPhase::setParticleForces(dem::System& system)
+void Foam::gasPhase::setParticleForces
+(
+    dem::System& system,
+    const std::vector<int>* owners
+)
 {
     dem::Particles& p = system.particles();
     const std::size_t nPts = points_.size();
@@ -39,9 +43,11 @@ void Foam::gasPhase::setParticleForces(dem::System& system)
     pressureForce_.resize(p.size());
     // The slip and pressure gradient each particle sees: sums over its
     // satellite points in the mesh (in parallel, over those in this rank's
-    // cells, then added over the ranks)
+    // cells, then added over the ranks with points of it)
     const std::size_t n = p.size();
-    List<scalar> seen(7*n, 0);
+    const bool parallel = Pstream::parRun();
+    std::vector<scalar>& seen = seen_;
+    seen.resize(7*n);
     for (std::size_t i = 0; i < n; ++i)
     {
         const vector v(toFoam(p.v[i]));
@@ -63,7 +69,7 @@ void Foam::gasPhase::setParticleForces(dem::System& system)
         }
         seen[7*i + 6] = nIn;
     }
-    sumOverRanks(seen);
+    exchangeSums(system, seen.data(), 7, false);
 
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -77,6 +83,11 @@ void Foam::gasPhase::setParticleForces(dem::System& system)
         p.externalForce[i] = toDem(drag + pressure);
         drag_[i] = toDem(drag);
         pressureForce_[i] = toDem(pressure);
+        if (parallel && !responsible_[i])
+        {
+            // in the balances of the lowest rank with points of it
+            continue;
+        }
         dragSum += drag;
         pressureSum += pressure;
         if (seenByGas)
@@ -88,6 +99,41 @@ void Foam::gasPhase::setParticleForces(dem::System& system)
             groupFe[gi] +=
                 ((drag + pressure) & up)/max(p.mass[i]*gMag, VSMALL);
         }
+    }
+
+    if (parallel)
+    {
+        // The balances over the ranks; the forces to the ranks that advance
+        // the particles
+        List<scalar> sums(6 + 4*nGroups, 0);
+        for (direction d = 0; d < 3; ++d)
+        {
+            sums[d] = dragSum[d];
+            sums[3 + d] = pressureSum[d];
+        }
+        for (std::size_t gi = 0; gi < nGroups; ++gi)
+        {
+            sums[6 + 4*gi] = groupN[gi];
+            sums[7 + 4*gi] = groupDrag[gi];
+            sums[8 + 4*gi] = groupPressure[gi];
+            sums[9 + 4*gi] = groupFe[gi];
+        }
+        Pstream::listCombineGather(sums, plusEqOp<scalar>());
+        Pstream::listCombineScatter(sums);
+        for (direction d = 0; d < 3; ++d)
+        {
+            dragSum[d] = sums[d];
+            pressureSum[d] = sums[3 + d];
+        }
+        for (std::size_t gi = 0; gi < nGroups; ++gi)
+        {
+            groupN[gi] = label(sums[6 + 4*gi]);
+            groupDrag[gi] = sums[7 + 4*gi];
+            groupPressure[gi] = sums[8 + 4*gi];
+            groupFe[gi] = sums[9 + 4*gi];
+        }
+        sendForces(system, owners);
+        ++couplingSteps_;
     }
 
     // Per group: the means over the particles in the mesh, upward (-g)
@@ -177,6 +223,7 @@ std::vector<dem::VtpVectorArray> Foam::gasPhase::vtpArrays
     const dem::System& system
 )
 {
+    gatherOutputForces();
     const dem::Particles& p = system.particles();
     const std::size_t n = p.size();
     dragOut_.assign(n, dem::Vec3::Zero());

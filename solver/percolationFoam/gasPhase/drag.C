@@ -29,9 +29,11 @@ void Foam::gasPhase::updateDrag(const dem::System& system)
 
     // The gas velocity and void fraction each particle sees: sums over its
     // satellite points inside the mesh (in parallel, over those in this
-    // rank's cells, then added over the ranks)
+    // rank's cells, then added over the ranks with points of it)
     const std::size_t n = p.size();
-    List<scalar> seen(5*n, 0);
+    // (kept between the gas steps: no fresh pages for 10^5 particles)
+    std::vector<scalar>& seen = seen_;
+    seen.resize(5*n);
     for (std::size_t i = 0; i < n; ++i)
     {
         label nIn = 0;
@@ -51,7 +53,7 @@ void Foam::gasPhase::updateDrag(const dem::System& system)
         seen[5*i + 3] = epsP;
         seen[5*i + 4] = nIn;
     }
-    sumOverRanks(seen);
+    exchangeSums(system, seen.data(), 5, true);
 
     for (std::size_t i = 0; i < n; ++i)
     {

@@ -37,16 +37,6 @@ Foam::label Foam::gasPhase::patchIndex
 }
 
 
-void Foam::gasPhase::sumOverRanks(List<scalar>& values)
-{
-    if (Pstream::parRun())
-    {
-        Pstream::listCombineGather(values, plusEqOp<scalar>());
-        Pstream::listCombineScatter(values);
-    }
-}
-
-
 Foam::scalar Foam::gasPhase::patchMeanP(label patchi) const
 {
     const scalarField& magSf = mesh_.magSf().boundaryField()[patchi];
@@ -187,6 +177,9 @@ Foam::gasPhase::gasPhase
     points_(dem::dividedPoints(params_.divisions)),
     pointDiameter_(0),
     nBounded_(0),
+    pointReach_(1),
+    couplingBytes_(0),
+    couplingSteps_(0),
     wallLocate_(0),
     wallVoidFraction_(0),
     wallDrag_(0),
@@ -244,6 +237,14 @@ Foam::gasPhase::gasPhase
         vMin = min(vMin, mesh_.V()[celli]);
     }
     pointDiameter_ = 0.2*std::cbrt(returnReduce(vMin, minOp<scalar>()));
+    if (Pstream::parRun())
+    {
+        setRankBoxes();
+        // The mesh's search builds its face decomposition at its first use,
+        // collectively (processor faces): built here on every rank, as a
+        // rank may have no particle to locate
+        mesh_.tetBasePtIs();
+    }
 
     mapParticles(system);
     updateVoidFraction(system);
@@ -318,13 +319,10 @@ Foam::gasPhase::gasPhase
         << gMax(eps_.primitiveField()) << nl;
     if (Pstream::parRun())
     {
-        // sumOverRanks of updateDrag (5 values a particle) and of
-        // setParticleForces (7): gathered up OpenFOAM's tree and sent back
-        const label n = label(system.particles().size());
-        Info<< "    parallel coupling: every gas step, 12 values per"
-            << " particle summed over the " << Pstream::nProcs()
-            << " ranks (2 sums, " << 96*n/1024 << " kB for the " << n
-            << " particles present, sent and received by each rank)" << nl;
+        Info<< "    parallel coupling: every gas step, the sums of a particle"
+            << " with satellite points in the cells of more than one of the "
+            << Pstream::nProcs() << " ranks exchanged among those ranks, and"
+            << " its force sent to the rank that advances it" << nl;
     }
     Info<< endl;
 }
@@ -332,7 +330,11 @@ Foam::gasPhase::gasPhase
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::gasPhase::evolve(dem::System& system)
+void Foam::gasPhase::evolve
+(
+    dem::System& system,
+    const std::vector<int>* owners
+)
 {
     using clock = std::chrono::steady_clock;
     auto seconds = [](clock::time_point a, clock::time_point b)
@@ -348,7 +350,7 @@ void Foam::gasPhase::evolve(dem::System& system)
     const clock::time_point t3 = clock::now();
     solve();
     const clock::time_point t4 = clock::now();
-    setParticleForces(system);
+    setParticleForces(system, owners);
     const clock::time_point t5 = clock::now();
     wallLocate_ += seconds(t0, t1);
     wallVoidFraction_ += seconds(t1, t2);

@@ -160,6 +160,39 @@ class gasPhase
         //- Cells where minVoidFraction acted in the last update
         label nBounded_;
 
+        //- Parallel: the bounding box of each rank's piece of the mesh
+        //- (slightly inflated); a particle's satellite points can lie in a
+        //- rank's cells only if its sphere overlaps that rank's box
+        List<boundBox> rankBox_;
+
+        //- The satellite points' largest distance from the centre, in
+        //- radii (at least 1)
+        scalar pointReach_;
+
+        //- Parallel, each gas step: the other ranks this rank sends the
+        //- sums of particle i to, partner_[partnerStart_[i] ...
+        //- partnerStart_[i + 1]) (none if it has no points of i)
+        std::vector<std::size_t> partnerStart_;
+        std::vector<label> partner_;
+
+        //- Parallel, each gas step: whether this rank is the lowest with
+        //- points of particle i (it sends i's force where it is needed and
+        //- counts i in the balances)
+        std::vector<char> responsible_;
+
+        //- The per-particle sums of the coupling (5 or 7 values a
+        //- particle), and for the parallel exchange the particles shared
+        //- with other ranks: slot of particle i (-1: none), the particles,
+        //- their sums in the ranks' order
+        std::vector<scalar> seen_;
+        std::vector<label> sharedSlot_;
+        std::vector<label> shared_;
+        std::vector<scalar> sharedSum_;
+
+        //- Parallel: bytes this rank sent in the coupling's messages
+        scalar couplingBytes_;
+        label couplingSteps_;
+
         //- Wall-clock seconds spent in each part of the gas steps (this
         //- run): locating the satellite points, the void fraction, the
         //- drag coefficients and drag sources, the gas solve, the particle
@@ -196,13 +229,54 @@ class gasPhase
         void solve();
 
         //- Particle forces from the new gas state; writes the totals
-        void setParticleForces(dem::System& system);
+        void setParticleForces
+        (
+            dem::System& system,
+            const std::vector<int>* owners
+        );
 
         label patchIndex(const word& name, const char* keyword) const;
 
-        //- Add a list of per-particle sums over the ranks (parallel: every
-        //- rank gets the same bits); a serial run leaves it as it is
-        static void sumOverRanks(List<scalar>& values);
+        //- Whether particle x, r can have satellite points in the cells of
+        //- rank proci (its sphere overlaps the rank's box)
+        bool sphereMeetsRank
+        (
+            label proci,
+            const dem::Vec3& x,
+            scalar r
+        ) const;
+
+        //- rankBox_ of every rank (collective)
+        void setRankBoxes();
+
+        //- Parallel: the per-particle sums (width values a particle) of
+        //- this rank's cells added to those of the other ranks with points
+        //- of the particle, in the ranks' order (each rank with points of a
+        //- particle, or whose box its sphere overlaps, gets the same bits;
+        //- the others keep zeros); first: the partners and the ranks
+        //- answering for each particle found (the first exchange of a gas
+        //- step). A serial run leaves the sums as they are.
+        void exchangeSums
+        (
+            const dem::System& system,
+            scalar* seen,
+            label width,
+            bool first
+        );
+
+        //- Parallel: each particle's external force sent by the rank that
+        //- answers for it to the rank that advances it (owners, by the
+        //- view's index; null: every rank) if that rank has not computed
+        //- it itself
+        void sendForces
+        (
+            dem::System& system,
+            const std::vector<int>* owners
+        );
+
+        //- Parallel: the drag and pressure-gradient force of every particle
+        //- to the master, which writes them (collective)
+        void gatherOutputForces();
 
         //- Mean of p (kinematic) over a patch, area-weighted
         scalar patchMeanP(label patchi) const;
@@ -250,8 +324,22 @@ public:
 
         //- One gas step (the run time already advanced): void fraction and
         //- drag from the particles, the gas solved, the particles' fluid
-        //- forces set (held over the following DEM steps)
-        void evolve(dem::System& system);
+        //- forces set (held over the following DEM steps). Parallel:
+        //- owners[i], the rank that advances particle i of the view in the
+        //- next DEM steps, the only one whose view needs its force set
+        //- (null: every rank's, as when the DEM is replicated)
+        void evolve
+        (
+            dem::System& system,
+            const std::vector<int>* owners = nullptr
+        );
+
+        //- Parallel: the mean bytes sent per gas step in the coupling's
+        //- messages by this rank (0 serially)
+        scalar couplingBytesPerStep() const
+        {
+            return couplingSteps_ > 0 ? couplingBytes_/couplingSteps_ : 0;
+        }
 };
 
 

@@ -189,6 +189,10 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
         return mesh_.findCell(pt);
     };
 
+    // In parallel, a sphere that does not overlap this rank's piece of the
+    // mesh has no point in its cells: not searched
+    const bool parallel = Pstream::parRun();
+    const label me = Pstream::myProcNo();
     for (std::size_t i = 0; i < n; ++i)
     {
         if
@@ -201,6 +205,15 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
             continue;
         }
         label* cells = pointCell_.data() + i*nPts;
+        if (parallel && !sphereMeetsRank(me, p.x[i], p.radius[i]))
+        {
+            std::fill(cells, cells + nPts, -1);
+            nParticleCells_[i] = 0;
+            mappedId_[i] = p.id[i];
+            mappedR_[i] = p.radius[i];
+            mappedX_[i] = p.x[i];
+            continue;
+        }
         if (2*p.radius[i] < pointDiameter_)
         {
             // Small against the cells: the centre's cell for every point

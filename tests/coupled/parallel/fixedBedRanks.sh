@@ -21,10 +21,17 @@
 #     on two pieces, so the two runs agree to the solver tolerance, not to
 #     round-off);
 #   - the total drag on the particles within 1e-6 of the serial one at each
-#     plateau end.
+#     plateau end;
+#   - each particle's drag, pressure-gradient force and external force in
+#     the .vtp of each plateau end within 1e-5 of the largest (by id,
+#     sameVectors.awk): the forces a rank computes for the particles with
+#     points in its cells reach the rank that advances the particle and the
+#     master that writes them.
 #
-# The DEM runs divided among the ranks (simulation.parallel domains): the
-# coupling reads the state gathered on every rank after each outer step.
+# The DEM runs divided among the ranks (simulation.parallel domains; the
+# bed in two columns, the mesh in two slabs: half the particles advanced by
+# a rank that has none of their points): the coupling reads the state
+# gathered on every rank after each outer step.
 #
 #   fixedBedRanks.sh [runDir]     runDir: where the runs go (default: mktemp)
 #------------------------------------------------------------------------------
@@ -92,5 +99,15 @@ awk '
         printf "drag on the particles, 2 ranks against serial at the %d plateau ends: largest relative difference %.3g (limit 1e-6)\n", m, worst
         exit (m == 6 && worst <= 1e-6) ? 0 : 1
     }' || fail "the drag on the particles on 2 ranks is off the serial one (see above)"
+
+#--- each particle's forces against the serial run's
+n=0
+for f in $(sed -n 's/.*file="\([^"]*\)".*/\1/p' "$serial/VTK/particles.pvd" | tail -n 6); do
+    awk -v arrays="drag pressureGradientForce externalForce" -v limit=1e-5 \
+        -f "$here/sameVectors.awk" "$par/VTK/$f" "$serial/VTK/$f" ||
+        fail "the forces of the particles in VTK/$f on 2 ranks are off the serial ones (see above)"
+    n=$((n + 1))
+done
+[ "$n" -eq 6 ] || fail "$n .vtp files compared, expected the 6 plateau ends"
 
 echo "PASS: parallel_fixed_bed_gas_matches_serial_to_solver_tolerance ($base)"
