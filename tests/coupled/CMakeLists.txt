@@ -52,6 +52,7 @@ parallelTest(parallel_settling_sphere_crosses_the_processor_boundary_at_its_seri
 parallelTest(parallel_stop_and_errors_reach_every_rank parallel/stopRanks.sh)
 parallelTest(parallel_dem_divided_among_ranks_follows_the_serial_run parallel/gasOffDomains.sh)
 parallelTest(parallel_feed_with_the_dem_divided_keeps_every_particle parallel/feedDomains.sh)
+parallelTest(parallel_counter_current_statistics_agree_with_serial parallel/counterCurrentRanks.sh)
 
 # The picture of the bed (utilities/renderBed; VTK's Python module, offscreen
 # through xvfb-run): no solver run, so label unit
