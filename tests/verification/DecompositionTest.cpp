@@ -1087,8 +1087,10 @@ TEST(Decomposition, ForcesSetByTheOwnersAloneDriveTheRunAsForcesSetEverywhere)
                         }
                         dom.step(steps);
                         // the solver's view: the mobile particles, or all
-                        // (before an output; ordered by id)
-                        if (k % 3 == 2)
+                        // (before an output; ordered by id); the last
+                        // outer step's owners from a gather of the mobile
+                        // ones (the frozen by their boxes)
+                        if (k % 3 == 1)
                         {
                             dom.gatherInto(*view, false);
                         }

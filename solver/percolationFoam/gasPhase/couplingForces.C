@@ -56,8 +56,8 @@ void Foam::gasPhase::setParticleForces
         label nIn = 0;
         for (label m = 0; m < nParticleCells_[i]; ++m)
         {
-            const label c = particleCell_[i*nPts + m];
-            const label w = particleWeight_[i*nPts + m];
+            const label c = particleCells_[i*nPts + m].cell;
+            const label w = particleCells_[i*nPts + m].weight;
             slip += w*(U[c] - v);
             gp += w*gradp[c];
             nIn += w;

@@ -41,8 +41,8 @@ void Foam::gasPhase::updateDrag(const dem::System& system)
         scalar epsP = 0;
         for (label m = 0; m < nParticleCells_[i]; ++m)
         {
-            const label c = particleCell_[i*nPts + m];
-            const label w = particleWeight_[i*nPts + m];
+            const label c = particleCells_[i*nPts + m].cell;
+            const label w = particleCells_[i*nPts + m].weight;
             u += w*U[c];
             epsP += w*eps[c];
             nIn += w;
@@ -80,8 +80,8 @@ void Foam::gasPhase::updateDrag(const dem::System& system)
         const scalar wBeta = beta/(nPts*rho);
         for (label m = 0; m < nParticleCells_[i]; ++m)
         {
-            const label c = particleCell_[i*nPts + m];
-            const scalar w = wBeta*particleWeight_[i*nPts + m]/V[c];
+            const label c = particleCells_[i*nPts + m].cell;
+            const scalar w = wBeta*particleCells_[i*nPts + m].weight/V[c];
             Kd[c] += w;
             KdUp[c] += w*v;
         }

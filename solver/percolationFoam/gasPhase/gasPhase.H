@@ -118,13 +118,19 @@ class gasPhase
         //- outside the mesh), and the position it was found for
         std::vector<label> pointCell_;
 
+        //- A cell of a particle and the number of its points in it
+        struct cellShare
+        {
+            label cell;
+            label weight;
+        };
+
         //- The same, per particle, as distinct cells with the number of its
-        //- points in each: cell u of particle i is particleCell_[i*nPoints
-        //- + u] for u < nParticleCells_[i], holding particleWeight_[i*nPoints
-        //- + u] of its points (the loops of the coupling run over these:
-        //- a sphere's 81 points fall in a few cells)
-        std::vector<label> particleCell_;
-        std::vector<label> particleWeight_;
+        //- points in each: particleCells_[i*nPoints + u] for u <
+        //- nParticleCells_[i] (the loops of the coupling run over these: a
+        //- sphere's 81 points fall in a few cells, whose cells and weights
+        //- side by side a loop reads from one cache line)
+        std::vector<cellShare> particleCells_;
         std::vector<label> nParticleCells_;
         std::vector<dem::Vec3> mappedX_;
         std::vector<std::int64_t> mappedId_;
@@ -138,8 +144,7 @@ class gasPhase
             std::vector<dem::Vec3> x;
             std::vector<scalar> r;
             std::vector<label> pointCell;
-            std::vector<label> particleCell;
-            std::vector<label> particleWeight;
+            std::vector<cellShare> particleCells;
             std::vector<label> nParticleCells;
         };
         spareMaps spare_;

@@ -45,8 +45,7 @@ bool Foam::gasPhase::keepOrder(const dem::System& system)
                 mappedX_[i] = mappedX_[k];
                 mappedR_[i] = mappedR_[k];
                 std::copy_n(pointCell_.begin() + k*nPts, nPts, pointCell_.begin() + i*nPts);
-                std::copy_n(particleCell_.begin() + k*nPts, nPts, particleCell_.begin() + i*nPts);
-                std::copy_n(particleWeight_.begin() + k*nPts, nPts, particleWeight_.begin() + i*nPts);
+                std::copy_n(particleCells_.begin() + k*nPts, nPts, particleCells_.begin() + i*nPts);
                 nParticleCells_[i] = nParticleCells_[k];
             }
             ++i;
@@ -59,10 +58,8 @@ bool Foam::gasPhase::keepOrder(const dem::System& system)
     mappedR_.resize(n, 0);
     pointCell_.resize(i*nPts);
     pointCell_.resize(n*nPts, -1);
-    particleCell_.resize(i*nPts);
-    particleCell_.resize(n*nPts, -1);
-    particleWeight_.resize(i*nPts);
-    particleWeight_.resize(n*nPts, 0);
+    particleCells_.resize(i*nPts);
+    particleCells_.resize(n*nPts, cellShare{-1, 0});
     nParticleCells_.resize(i);
     nParticleCells_.resize(n, 0);
     return true;
@@ -106,15 +103,13 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
         std::vector<dem::Vec3>& x = spare_.x;
         std::vector<scalar>& r = spare_.r;
         std::vector<label>& cells = spare_.pointCell;
-        std::vector<label>& pCells = spare_.particleCell;
-        std::vector<label>& pWeights = spare_.particleWeight;
+        std::vector<cellShare>& pCells = spare_.particleCells;
         std::vector<label>& nPCells = spare_.nParticleCells;
         id.assign(m, -2);
         x.assign(m, dem::Vec3::Zero());
         r.assign(m, 0);
         cells.assign(m*nPts, -1);
-        pCells.assign(m*nPts, -1);
-        pWeights.assign(m*nPts, 0);
+        pCells.assign(m*nPts, cellShare{-1, 0});
         nPCells.assign(m, 0);
         for (std::size_t k = same; k < mappedId_.size(); ++k)
         {
@@ -136,15 +131,9 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
             const label mk = nParticleCells_[k];
             std::copy
             (
-                particleCell_.begin() + k*nPts,
-                particleCell_.begin() + k*nPts + mk,
+                particleCells_.begin() + k*nPts,
+                particleCells_.begin() + k*nPts + mk,
                 pCells.begin() + i*nPts
-            );
-            std::copy
-            (
-                particleWeight_.begin() + k*nPts,
-                particleWeight_.begin() + k*nPts + mk,
-                pWeights.begin() + i*nPts
             );
             nPCells[i] = mk;
         }
@@ -154,8 +143,7 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
             mappedX_.swap(x);
             mappedR_.swap(r);
             pointCell_.swap(cells);
-            particleCell_.swap(pCells);
-            particleWeight_.swap(pWeights);
+            particleCells_.swap(pCells);
             nParticleCells_.swap(nPCells);
         }
         else
@@ -170,8 +158,7 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
             place(mappedX_, x, 1);
             place(mappedR_, r, 1);
             place(pointCell_, cells, nPts);
-            place(particleCell_, pCells, nPts);
-            place(particleWeight_, pWeights, nPts);
+            place(particleCells_, pCells, nPts);
             place(nParticleCells_, nPCells, 1);
         }
         }
@@ -230,8 +217,7 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
         }
 
         // The distinct cells in the mesh, in the order of their first point
-        label* pc = particleCell_.data() + i*nPts;
-        label* pw = particleWeight_.data() + i*nPts;
+        cellShare* pc = particleCells_.data() + i*nPts;
         label m = 0;
         for (std::size_t k = 0; k < nPts; ++k)
         {
@@ -241,17 +227,16 @@ void Foam::gasPhase::mapParticles(const dem::System& system)
                 continue;
             }
             label u = 0;
-            while (u < m && pc[u] != c)
+            while (u < m && pc[u].cell != c)
             {
                 ++u;
             }
             if (u == m)
             {
-                pc[m] = c;
-                pw[m] = 0;
+                pc[m] = cellShare{c, 0};
                 ++m;
             }
-            ++pw[u];
+            ++pc[u].weight;
         }
         nParticleCells_[i] = m;
 

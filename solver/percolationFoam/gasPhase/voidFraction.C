@@ -24,8 +24,8 @@ void Foam::gasPhase::updateVoidFraction(const dem::System& system)
         const scalar vPoint = 4.0/3.0*constant::mathematical::pi*r*r*r/nPts;
         for (label u = 0; u < nParticleCells_[i]; ++u)
         {
-            solid[particleCell_[i*nPts + u]] +=
-                vPoint*particleWeight_[i*nPts + u];
+            const cellShare& share = particleCells_[i*nPts + u];
+            solid[share.cell] += vPoint*share.weight;
         }
     }
 
