@@ -1508,13 +1508,11 @@ void DecomposedSystem::packOwn(bool histories, std::vector<char>& mine) const
     }
 }
 
-void DecomposedSystem::assemble(
-    System& s, const std::vector<std::vector<char>>& in, bool histories, std::vector<int>* owners) const
+void DecomposedSystem::assemble(System& s, const std::vector<std::vector<char>>& in, bool histories, bool owners) const
 {
     s.forEachStateArray([](auto& v) { v.clear(); });
     s.forEachDerivedArray([](auto& v) { v.clear(); });
     std::vector<PairHistory> all;
-    std::vector<int> from;
     for (std::size_t r = 0; r < in.size(); ++r)
     {
         Reader rd{in[r]};
@@ -1528,7 +1526,13 @@ void DecomposedSystem::assemble(
                     v.push_back(rd.get<T>());
                 });
         }
-        from.resize(s.p_.size(), int(r));
+        if (owners)
+        {
+            for (std::size_t i = s.p_.size() - std::size_t(count); i < s.p_.size(); ++i)
+            {
+                setOwner(s.p_.id[i], int(r));
+            }
+        }
         const std::uint64_t n = rd.get<std::uint64_t>();
         for (std::uint64_t c = 0; c < n; ++c)
         {
@@ -1549,14 +1553,6 @@ void DecomposedSystem::assemble(
             }
             v.swap(copy);
         });
-    if (owners)
-    {
-        owners->resize(order.size());
-        for (std::size_t k = 0; k < order.size(); ++k)
-        {
-            (*owners)[k] = from[order[k]];
-        }
-    }
     s.resetDerivedArrays();
     s.chooseThreads();
     takeClock(s);
@@ -1592,7 +1588,7 @@ void DecomposedSystem::gatherInto(System& view, bool histories) const
     local_->refreshFrozenContactForces(); // of the own frozen particles, from this rank's pairs
     packOwn(histories, packed_);
     comm_.allGather(packed_, gathered_);
-    assemble(view, gathered_, histories, &viewOwner_);
+    assemble(view, gathered_, histories, true);
     gatherCounters(view);
 }
 
@@ -1649,7 +1645,6 @@ void DecomposedSystem::gatherMobileInto(System& view) const
     const std::size_t n = view.p_.size();
     std::vector<char>& seen = view.removed_;
     seen.assign(n, 0);
-    viewOwner_.assign(n, -1);
     std::size_t received = 0;
     for (std::size_t from = 0; from < gathered_.size(); ++from)
     {
@@ -1672,7 +1667,7 @@ void DecomposedSystem::gatherMobileInto(System& view) const
                     v[std::size_t(k)] = rd.get<T>();
                 });
             seen[std::size_t(k)] = 1;
-            viewOwner_[std::size_t(k)] = int(from);
+            setOwner(id, int(from));
             ++received;
         }
     }
@@ -1687,13 +1682,12 @@ void DecomposedSystem::gatherMobileInto(System& view) const
         {
             // a frozen particle stays with the owner of its box while the
             // division stands (redistribute)
-            viewOwner_[i] = division_.owner(view.p_.x[i]);
+            setOwner(view.p_.id[i], division_.owner(view.p_.x[i]));
         }
     }
     if (kept < n)
     {
         view.forEachStateArray([&](auto& v) { keepMarked(v, seen, kept); });
-        keepMarked(viewOwner_, seen, kept);
         ++view.layout_;
     }
     view.removed_.clear();
@@ -1703,6 +1697,21 @@ void DecomposedSystem::gatherMobileInto(System& view) const
     view.refreshMobileIndex();
     view.forcesValid_ = true;
     gatherCounters(view);
+}
+
+void DecomposedSystem::setOwner(std::int64_t id, int rank) const
+{
+    const std::size_t k = std::size_t(id);
+    if (k >= ownerById_.size())
+    {
+        ownerById_.resize(std::max(k + 1, 2 * ownerById_.size()), -1);
+    }
+    ownerById_[k] = rank;
+}
+
+int DecomposedSystem::ownerOf(std::int64_t id) const
+{
+    return id >= 0 && std::size_t(id) < ownerById_.size() ? ownerById_[std::size_t(id)] : -1;
 }
 
 void DecomposedSystem::setExternalForces(const System& view)

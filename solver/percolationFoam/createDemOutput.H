@@ -36,6 +36,12 @@ bool demPrepared = false;
 // (demDomains::completeView: a restart continues from the last write).
 auto demFatal = [&](const dem::SimulationError& err, const char* during)
 {
+    // An error may stop one rank only: its .vtp without the forces the
+    // other ranks hold (no collective on this path)
+    if (gas.valid())
+    {
+        gas->outputLocally();
+    }
     fileName checkpoint;
     if (demPrepared && (!demDomainsPtr || demDomainsPtr->viewComplete()))
     {

@@ -786,11 +786,15 @@ TEST(Decomposition, BoxesAreCutAlongGravityUnlessFourTimesTallerThanWide)
 namespace
 {
 
-std::unique_ptr<dem::System> frozenBedWithBeads()
+/// sortFrom: the spatial sort from this many particles (the default's 1000
+/// is more than the scene has)
+std::unique_ptr<dem::System> frozenBedWithBeads(long sortFrom = 1000)
 {
     dem::GroupParams packing = demTest::sievedColumnPacking();
     packing.frozen = true;
-    auto s = demTest::sievedColumnOf(demTest::simulation(Vec3(0, 0, -9.81), 0, dem::RollingModel::epsd),
+    dem::SimulationParams sim = demTest::simulation(Vec3(0, 0, -9.81), 0, dem::RollingModel::epsd);
+    sim.spatialSortFrom = sortFrom;
+    auto s = demTest::sievedColumnOf(sim,
         {packing, demTest::group("fines", "glass", 0.002), demTest::group("beads", "glass", 0.003),
             demTest::group("boulders", "glass", 0.024)},
         {"fines", "beads"});
@@ -1000,9 +1004,10 @@ TEST(Decomposition, FedParticlesJoinTheSubdomainsAndFollowTheSerialRun)
 }
 
 // The coupling sets each particle's external force on the rank that owns
-// it only (viewOwners: a mobile particle's sender at the last gather of the
-// mobile ones, a frozen one's box, every particle's sender at the last
-// gather of all; a particle fed since: its box's; the solver's gas then
+// it only (ownerOf, by id: a mobile particle's sender at the last gather of
+// the mobile ones, a frozen one's box, every particle's sender at the last
+// gather of all, after which the view is sorted in space; a particle fed
+// since: its box's; the solver's gas then
 // sends a force to its owner only): the fed frozen bed with beads, forces
 // that differ by particle and outer step, every other rank's copy of the
 // force set to 1 N (10^4 times a fine's weight). One sub-domain is the
@@ -1016,8 +1021,11 @@ TEST(Decomposition, ForcesSetByTheOwnersAloneDriveTheRunAsForcesSetEverywhere)
     { return Vec3(0, 1e-5 * double((id + k) % 3 - 1), 2e-5 * double((id + k) % 5 - 2)); };
     constexpr int outerSteps = 2 * feeds;
     constexpr long steps = 200;
-    // the serial run: every force set before each outer step
-    auto serial = frozenBedWithBeads();
+    // the serial run: every force set before each outer step; the views of
+    // the divided runs are sorted at the rebuild of a gather of all (as
+    // the solver's are before an output)
+    constexpr long sortFrom = 100;
+    auto serial = frozenBedWithBeads(sortFrom);
     for (std::size_t i = 0; i < serial->particles().size(); ++i)
     {
         serial->particles().externalForce[i] = force(serial->particles().id[i], -1);
@@ -1048,7 +1056,7 @@ TEST(Decomposition, ForcesSetByTheOwnersAloneDriveTheRunAsForcesSetEverywhere)
             dem::runInProcess(n,
                 [&](dem::Communicator& comm)
                 {
-                    auto view = frozenBedWithBeads();
+                    auto view = frozenBedWithBeads(sortFrom);
                     // the first division: every rank sets every force (the
                     // owners are not known before it)
                     for (std::size_t i = 0; i < view->particles().size(); ++i)
@@ -1064,19 +1072,22 @@ TEST(Decomposition, ForcesSetByTheOwnersAloneDriveTheRunAsForcesSetEverywhere)
                     dom.step(steps);
                     dom.gatherMobileInto(*view);
                     std::size_t notMine = 0;
+                    std::size_t reordered = 0;
                     for (int k = 0; k < outerSteps; ++k)
                     {
                         const std::size_t fed = k % 2 == 1 ? feedFines(*view, k / 2) : 0;
                         dem::Particles& p = view->particles();
-                        const std::vector<int>& owners = dom.viewOwners();
-                        EXPECT_EQ(owners.size() + fed, p.size()) << "an owner for each particle gathered";
+                        std::size_t unknown = 0;
                         for (std::size_t i = 0; i < p.size(); ++i)
                         {
-                            const int owner = i < owners.size() ? owners[i] : dom.division().owner(p.x[i]);
+                            const int known = dom.ownerOf(p.id[i]);
+                            unknown += known < 0 ? 1 : 0;
+                            const int owner = known >= 0 ? known : dom.division().owner(p.x[i]);
                             const bool mine = owner == comm.rank();
                             notMine += mine ? 0 : 1;
                             p.externalForce[i] = mine || !ownersOnly ? force(p.id[i], k) : Vec3(0, 0, 1.0);
                         }
+                        EXPECT_EQ(unknown, fed) << "an owner for each particle gathered";
                         if (fed > 0)
                         {
                             dom.insert(*view, p.size() - fed);
@@ -1092,7 +1103,9 @@ TEST(Decomposition, ForcesSetByTheOwnersAloneDriveTheRunAsForcesSetEverywhere)
                         // ones (the frozen by their boxes)
                         if (k % 3 == 1)
                         {
-                            dom.gatherInto(*view, false);
+                            const std::int64_t first = view->particles().id[0];
+                            dom.gatherInto(*view, true);
+                            reordered += view->particles().id[0] != first ? 1 : 0;
                         }
                         else
                         {
@@ -1110,6 +1123,7 @@ TEST(Decomposition, ForcesSetByTheOwnersAloneDriveTheRunAsForcesSetEverywhere)
                         }
                     }
                     elsewhere += notMine;
+                    EXPECT_GT(reordered, 0u) << "the view sorted by a gather of all";
                 });
         }
         ASSERT_GT(result[0].size(), std::size_t(feeds * 30)) << "the feeds placed their fines";

@@ -209,11 +209,14 @@ public:
     /// at the cost of the mobile particles; gatherInto before an output
     /// (collective).
     void gatherMobileInto(System& view) const;
-    /// After gatherMobileInto or gatherInto: the rank that owns each particle of the view
-    /// (by the view's index): a mobile particle's sender, a frozen one's
-    /// box. The rank whose setExternalForces (or insert) sets its external
-    /// force at the next step (a particle inserted then goes to its box's).
-    const std::vector<int>& viewOwners() const { return viewOwner_; }
+    /// After gatherMobileInto or gatherInto: the rank that owns the
+    /// particle of this id, -1 if none is known (a particle fed since: it
+    /// goes to its box's, division().owner(x)): a mobile particle's sender
+    /// at the last gather, a frozen one's box. The rank whose
+    /// setExternalForces (or insert) sets its external force at the next
+    /// step. By id: the view may be reordered in between (its spatial sort
+    /// at a rebuild of its list).
+    int ownerOf(std::int64_t id) const;
     /// The external forces (the coupling's) of the own particles set from
     /// those of view (every particle; found by id).
     void setExternalForces(const System& view);
@@ -256,9 +259,8 @@ private:
     void packOwn(bool histories, std::vector<char>& into) const;
     /// s made of the messages of packOwn: the particles in the order of
     /// the ids, this run's clock and step; with histories the list built.
-    /// owners: the rank each particle came from (by its index in s)
-    void assemble(System& s, const std::vector<std::vector<char>>& in, bool histories,
-        std::vector<int>* owners = nullptr) const;
+    /// owners: record the rank each particle came from (ownerOf)
+    void assemble(System& s, const std::vector<std::vector<char>>& in, bool histories, bool owners = false) const;
     /// view's clock, step, skin and next id from this run, its list reset
     void takeClock(System& view) const;
     /// view's exits and contact counters from every rank (collective)
@@ -274,7 +276,8 @@ private:
     // the messages of gatherInto, kept between calls (their memory reused)
     mutable std::vector<char> packed_;
     mutable std::vector<std::vector<char>> gathered_;
-    mutable std::vector<int> viewOwner_;
+    mutable std::vector<int> ownerById_;
+    void setOwner(std::int64_t id, int rank) const;
     std::unique_ptr<detail::DomainHook> hook_;
     /// The ghosts' exchange by id, from the last redistribution:
     /// sendIds_[r] the own mobile particles rank r holds as ghosts,

@@ -114,18 +114,14 @@ const std::vector<int>* Foam::demDomains::forceOwners
     {
         return nullptr;
     }
-    // the owners at the last gather, and a fed particle's box
-    const std::vector<int>& gathered = domain_->viewOwners();
+    // the owners at the last gather (by id: the view may have been sorted
+    // since), and a fed particle's box
     const dem::Particles& p = view.particles();
-    if (gathered.size() + std::size_t(appended) != p.size())
+    owners_.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
     {
-        return nullptr;
-    }
-    owners_.assign(gathered.begin(), gathered.end());
-    owners_.reserve(p.size());
-    for (std::size_t i = gathered.size(); i < p.size(); ++i)
-    {
-        owners_.push_back(domain_->division().owner(p.x[i]));
+        const int o = domain_->ownerOf(p.id[i]);
+        owners_[i] = o >= 0 ? o : domain_->division().owner(p.x[i]);
     }
     return &owners_;
 }

@@ -223,7 +223,10 @@ std::vector<dem::VtpVectorArray> Foam::gasPhase::vtpArrays
     const dem::System& system
 )
 {
-    gatherOutputForces();
+    if (!outputLocally_)
+    {
+        gatherOutputForces();
+    }
     const dem::Particles& p = system.particles();
     const std::size_t n = p.size();
     dragOut_.assign(n, dem::Vec3::Zero());

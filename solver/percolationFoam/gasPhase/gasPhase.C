@@ -180,6 +180,7 @@ Foam::gasPhase::gasPhase
     pointReach_(1),
     couplingBytes_(0),
     couplingSteps_(0),
+    outputLocally_(false),
     wallLocate_(0),
     wallVoidFraction_(0),
     wallDrag_(0),

@@ -198,6 +198,10 @@ class gasPhase
         scalar couplingBytes_;
         label couplingSteps_;
 
+        //- Whether vtpArrays gathers the forces to the master (not on the
+        //- error path)
+        bool outputLocally_;
+
         //- Wall-clock seconds spent in each part of the gas steps (this
         //- run): locating the satellite points, the void fraction, the
         //- drag coefficients and drag sources, the gas solve, the particle
@@ -338,6 +342,11 @@ public:
             dem::System& system,
             const std::vector<int>* owners = nullptr
         );
+
+        //- From now on, the .vtp arrays of this rank's forces only (no
+        //- gather to the master: the path of an error that may stop one
+        //- rank alone)
+        void outputLocally() { outputLocally_ = true; }
 
         //- Parallel: the mean bytes sent per gas step in the coupling's
         //- messages by this rank (0 serially)
