@@ -28,10 +28,12 @@
 #     points in its cells reach the rank that advances the particle and the
 #     master that writes them.
 #
-# The DEM runs divided among the ranks (simulation.parallel domains; the
-# bed in two columns, the mesh in two slabs: half the particles advanced by
-# a rank that has none of their points): the coupling reads the state
-# gathered on every rank after each outer step.
+# Twice on 2 ranks: the DEM divided among the ranks (simulation.parallel
+# domains; the bed in two columns, the mesh in two slabs: half the
+# particles advanced by a rank that has none of their points; the coupling
+# reads the state gathered on every rank after each outer step), and
+# replicated (every rank advances every particle: each force goes to the
+# rank whose cells have no point of the particle).
 #
 #   fixedBedRanks.sh [runDir]     runDir: where the runs go (default: mktemp)
 #------------------------------------------------------------------------------
@@ -49,11 +51,13 @@ serial="$(copyCase "$caseDir" "$base/serial")" || exit 1
 
 setParallelDem "$serial" domains
 runRanks "$top" "$serial" 1
-par="$(copyCase "$caseDir" "$base/np2")" || exit 1
-setParallelDem "$par" domains
+for mode in domains replicated; do
+par="$(copyCase "$caseDir" "$base/np2$mode")" || exit 1
+setParallelDem "$par" "$mode"
 runRanks "$top" "$par" 2
-grep -q "^Parallel: 2 ranks" "$par/log.percolationFoam" ||
-    fail "$par/log.percolationFoam does not say it ran on 2 ranks"
+grep -q "^Parallel: 2 ranks.*simulation.parallel $mode" "$par/log.percolationFoam" ||
+    fail "$par/log.percolationFoam does not say it ran on 2 ranks with simulation.parallel $mode"
+echo "== 2 ranks, the DEM $mode"
 
 #--- void fraction: the reconstructed field is the serial one
 n=0
@@ -109,5 +113,6 @@ for f in $(sed -n 's/.*file="\([^"]*\)".*/\1/p' "$serial/VTK/particles.pvd" | ta
     n=$((n + 1))
 done
 [ "$n" -eq 6 ] || fail "$n .vtp files compared, expected the 6 plateau ends"
+done
 
 echo "PASS: parallel_fixed_bed_gas_matches_serial_to_solver_tolerance ($base)"
