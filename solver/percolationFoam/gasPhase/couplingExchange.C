@@ -264,7 +264,10 @@ void Foam::gasPhase::sendForces
             {
                 for (label q = 0; q < nProcs; ++q)
                 {
-                    if (q != me && !sphereMeetsRank(q, p.x[i], p.radius[i]))
+                    // every other rank that has not computed it
+                    const bool lacks =
+                        q != me && !sphereMeetsRank(q, p.x[i], p.radius[i]);
+                    if (lacks)
                     {
                         add(q, i);
                     }
