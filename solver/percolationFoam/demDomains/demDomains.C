@@ -188,7 +188,11 @@ void Foam::demDomains::report() const
             // the frozen ghosts are not sent: nothing to exchange
             Info<< "no moving ghost in the last step";
         }
-        Info<< nl;
+        // its box (to match with the mesh's decomposition)
+        const dem::DomainBox& b = domain_->division().boxes()[r];
+        Info<< "; box (" << b.lo.x() << " " << b.lo.y() << " " << b.lo.z()
+            << ") - (" << b.hi.x() << " " << b.hi.y() << " " << b.hi.z()
+            << ") m" << nl;
     }
     Info<< endl;
 }

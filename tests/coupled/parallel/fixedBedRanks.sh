@@ -29,9 +29,10 @@
 #     master that writes them.
 #
 # Twice on 2 ranks: the DEM divided among the ranks (simulation.parallel
-# domains; the bed in two columns, the mesh in two slabs: half the
-# particles advanced by a rank that has none of their points; the coupling
-# reads the state gathered on every rank after each outer step), and
+# domains; the DEM's boxes cut at z = 0.050 m, the weighted median of the
+# bed, the mesh at 0.06 m: the spheres between are advanced by a rank that
+# has none of their points; the coupling reads the state gathered on every
+# rank after each outer step), and
 # replicated (every rank advances every particle: each force goes to the
 # rank whose cells have no point of the particle).
 #
