@@ -54,6 +54,38 @@ void Foam::gasPhase::setRankBoxes()
 }
 
 
+void Foam::gasPhase::exchangeRows
+(
+    const List<DynamicList<label>>& index,
+    const List<DynamicList<scalar>>& rows,
+    List<labelList>& inIndex,
+    List<scalarList>& inRows
+)
+{
+    const label me = Pstream::myProcNo();
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    forAll(index, q)
+    {
+        if (q != me && index[q].size())
+        {
+            UOPstream to(q, buffers);
+            to << index[q] << rows[q];
+            couplingBytes_ += index[q].byteSize() + rows[q].byteSize();
+        }
+    }
+    labelList sizes;
+    buffers.finishedSends(sizes);
+    forAll(inIndex, q)
+    {
+        if (q != me && sizes[q] > 0)
+        {
+            UIPstream from(q, buffers);
+            from >> inIndex[q] >> inRows[q];
+        }
+    }
+}
+
+
 void Foam::gasPhase::exchangeSums
 (
     const dem::System& system,
@@ -94,7 +126,8 @@ void Foam::gasPhase::exchangeSums
         }
     }
 
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    List<labelList> inIndex(nProcs);
+    List<scalarList> inRows(nProcs);
     {
         List<DynamicList<label>> index(nProcs);
         List<DynamicList<scalar>> rows(nProcs);
@@ -110,27 +143,7 @@ void Foam::gasPhase::exchangeSums
                 }
             }
         }
-        for (label q = 0; q < nProcs; ++q)
-        {
-            if (q != me && index[q].size())
-            {
-                UOPstream to(q, buffers);
-                to << index[q] << rows[q];
-                couplingBytes_ += index[q].byteSize() + rows[q].byteSize();
-            }
-        }
-    }
-    labelList sizes;
-    buffers.finishedSends(sizes);
-    List<labelList> inIndex(nProcs);
-    List<scalarList> inRows(nProcs);
-    for (label q = 0; q < nProcs; ++q)
-    {
-        if (q != me && sizes[q] > 0)
-        {
-            UIPstream from(q, buffers);
-            from >> inIndex[q] >> inRows[q];
-        }
+        exchangeRows(index, rows, inIndex, inRows);
     }
 
     // A particle whose sums go to or come from another rank is shared: its
@@ -234,7 +247,8 @@ void Foam::gasPhase::sendForces
     // Every rank whose mesh the sphere overlaps has the particle's sums, so
     // its force; the lowest with points sends it to the rank that advances
     // the particle (with the DEM replicated: to every other rank)
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    List<labelList> inIndex(nProcs);
+    List<scalarList> inRows(nProcs);
     {
         List<DynamicList<label>> index(nProcs);
         List<DynamicList<scalar>> rows(nProcs);
@@ -274,30 +288,16 @@ void Foam::gasPhase::sendForces
                 }
             }
         }
-        for (label q = 0; q < nProcs; ++q)
-        {
-            if (q != me && index[q].size())
-            {
-                UOPstream to(q, buffers);
-                to << index[q] << rows[q];
-                couplingBytes_ += index[q].byteSize() + rows[q].byteSize();
-            }
-        }
+        exchangeRows(index, rows, inIndex, inRows);
     }
-    labelList sizes;
-    buffers.finishedSends(sizes);
     for (label q = 0; q < nProcs; ++q)
     {
-        if (q != me && sizes[q] > 0)
+        const labelList& index = inIndex[q];
+        const scalarList& rows = inRows[q];
+        forAll(index, k)
         {
-            UIPstream from(q, buffers);
-            labelList index(from);
-            scalarList rows(from);
-            forAll(index, k)
-            {
-                p.externalForce[index[k]] =
-                    dem::Vec3(rows[3*k], rows[3*k + 1], rows[3*k + 2]);
-            }
+            p.externalForce[index[k]] =
+                dem::Vec3(rows[3*k], rows[3*k + 1], rows[3*k + 2]);
         }
     }
 }

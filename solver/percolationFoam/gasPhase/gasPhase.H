@@ -258,6 +258,17 @@ class gasPhase
         //- rankBox_ of every rank (collective)
         void setRankBoxes();
 
+        //- Parallel: to each other rank q the particle indices index[q]
+        //- and their rows, and from each the same into inIndex[q],
+        //- inRows[q] (collective; empty from a rank that sent nothing)
+        void exchangeRows
+        (
+            const List<DynamicList<label>>& index,
+            const List<DynamicList<scalar>>& rows,
+            List<labelList>& inIndex,
+            List<scalarList>& inRows
+        );
+
         //- Parallel: the per-particle sums (width values a particle) of
         //- this rank's cells added to those of the other ranks with points
         //- of the particle, in the ranks' order (each rank with points of a
