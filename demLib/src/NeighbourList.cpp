@@ -290,11 +290,13 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
                 // packing, meets 8 to 12 of the 27 around its own), with a
                 // margin for the round-off of the cell index
                 const double reach = (ri + g.rMax + skin) * (1 + 1e-12);
+                const double halfSkin = 0.5 * skin;
                 std::int64_t lx, ly, lz, hx, hy, hz;
                 g.cell(xi - Vec3::Constant(reach), lx, ly, lz);
                 g.cell(xi + Vec3::Constant(reach), hx, hy, hz);
                 const bool sameClass = b == li;
                 const bool frozenI = frozen[i] != 0;
+                const bool stillI = (frozen[i] & 1) != 0;
                 const int self = int(i);
                 const int* const members = g.members.data();
                 g.forCells(lx, ly, lz, hx, hy, hz,
@@ -307,7 +309,13 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
                             {
                                 continue;
                             }
-                            const double cut = ri + r[j] + skin;
+                            // a still partner (frozen, or a ghost of a frozen
+                            // particle) never moves: the pair closes by at most
+                            // what the moving one moves before the next build,
+                            // half the skin (the rebuild test), so half the skin
+                            // lists every pair that can touch
+                            const bool stillJ = (frozen[j] & 1) != 0;
+                            const double cut = ri + r[j] + (stillI != stillJ ? halfSkin : skin);
                             if ((x[j] - xi).squaredNorm() < cut * cut)
                             {
                                 mine.push_back(j);
