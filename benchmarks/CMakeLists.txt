@@ -8,6 +8,12 @@ target_link_libraries(percolationBenchmarks PRIVATE demLib benchmark::benchmark)
 add_executable(advanceState advanceState.cpp)
 target_link_libraries(advanceState PRIVATE demLib)
 
+# What the frozen packing costs a step of the frozen-bed percolation: the
+# same fines with more frozen spheres where no fine comes (a timed case:
+# build/benchmarks/packingCost)
+add_executable(packingCost packingCost.cpp)
+target_link_libraries(packingCost PRIVATE demLib)
+
 # The side-by-side with OpenFOAM (benchmarks/peer/run)
 add_subdirectory(peer)
 

@@ -37,13 +37,16 @@ inline MaterialParams glass()
     return m;
 }
 
-inline std::unique_ptr<System> makeScene(double dt, int threads, RollingModel rolling = RollingModel::constantTorque)
+/// extraDepth: the domain that much deeper below the sieve (room for more
+/// frozen spheres that no fine meets: benchmarks/packingCost.cpp).
+inline std::unique_ptr<System> makeScene(
+    double dt, int threads, RollingModel rolling = RollingModel::constantTorque, double extraDepth = 0)
 {
     SimulationParams sim;
     sim.timeStep = dt;
     sim.threads = threads;
     sim.rollingModel = rolling;
-    sim.domainMin = Vec3(-0.1, -0.1, -0.05);
+    sim.domainMin = Vec3(-0.1, -0.1, -0.05 - extraDepth);
     sim.domainMax = Vec3(0.1, 0.1, 0.6);
     GroupParams packing;
     packing.name = "packing";
