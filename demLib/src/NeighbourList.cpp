@@ -39,6 +39,36 @@ void sortRow(std::vector<int>& nbr, std::vector<ContactHistory>& hist, std::size
 
 } // namespace
 
+namespace
+{
+
+/// Sort v by insertion while it takes at most budget moves; false (v then
+/// partly sorted, still a permutation of itself) when it would take more.
+template<class T>
+bool insertionSorted(std::vector<T>& v, std::size_t budget)
+{
+    std::size_t moves = 0;
+    for (std::size_t a = 1; a < v.size(); ++a)
+    {
+        const T e = v[a];
+        std::size_t b = a;
+        while (b > 0 && e < v[b - 1])
+        {
+            v[b] = v[b - 1];
+            --b;
+            ++moves;
+        }
+        v[b] = e;
+        if (moves > budget)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+} // namespace
+
 void NeighbourList::clear()
 {
     start.assign(1, 0);
@@ -148,35 +178,58 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
         {
             continue;
         }
+        // The members of the last build, in the order of their cells then,
+        // when the class has the same particles (renumbered by a sort, none
+        // removed: a removal leaves -1): their new keys then barely change
+        // their order, which an insertion sort restores.
+        const bool sameMembers = levelsKept && g.generation == generation && g.members.size() == memberCount[l]
+            && memberCount[l] > 0 && *std::min_element(g.members.begin(), g.members.end()) >= 0;
         g.staticValid = false;
-        g.members.clear();
         g.rMax = 0;
         if (memberCount[l] == 0)
         {
+            g.members.clear();
             g.memberKeys.clear();
             continue;
         }
         // its frozen members, then its moving ones (the cells sort them)
         Vec3 boxLo = Vec3::Zero();
         Vec3 boxHi = Vec3::Zero();
-        const auto add = [&](std::size_t i)
+        bool first = true;
+        const auto extend = [&](std::size_t i)
         {
-            boxLo = g.members.empty() ? x[i] : Vec3(boxLo.cwiseMin(x[i]));
-            boxHi = g.members.empty() ? x[i] : Vec3(boxHi.cwiseMax(x[i]));
-            g.members.push_back(int(i));
+            boxLo = first ? x[i] : Vec3(boxLo.cwiseMin(x[i]));
+            boxHi = first ? x[i] : Vec3(boxHi.cwiseMax(x[i]));
+            first = false;
             g.rMax = std::max(g.rMax, r[i]);
         };
-        for (int i : still_[std::size_t(l)])
+        if (sameMembers)
         {
-            add(std::size_t(i));
-        }
-        if (mobileCount[l] > 0)
-        {
-            for (std::size_t i : moving)
+            for (const int i : g.members)
             {
-                if (level[i] == l)
+                extend(std::size_t(i));
+            }
+        }
+        else
+        {
+            g.members.clear();
+            const auto add = [&](std::size_t i)
+            {
+                extend(i);
+                g.members.push_back(int(i));
+            };
+            for (int i : still_[std::size_t(l)])
+            {
+                add(std::size_t(i));
+            }
+            if (mobileCount[l] > 0)
+            {
+                for (std::size_t i : moving)
                 {
-                    add(i);
+                    if (level[i] == l)
+                    {
+                        add(i);
+                    }
                 }
             }
         }
@@ -197,7 +250,11 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
             const int i = g.members[m];
             kv[m] = {g.key(x[i]), i};
         }
-        std::sort(kv.begin(), kv.end());
+        // (key, index) pairs are distinct: either sort gives the same order
+        if (!(sameMembers && insertionSorted(kv, 4 * kv.size() + 64)))
+        {
+            std::sort(kv.begin(), kv.end());
+        }
         g.memberKeys.resize(kv.size());
         for (std::size_t m = 0; m < kv.size(); ++m)
         {
