@@ -37,11 +37,6 @@ void sortRow(std::vector<int>& nbr, std::vector<ContactHistory>& hist, std::size
     }
 }
 
-} // namespace
-
-namespace
-{
-
 /// Sort v by insertion while it takes at most budget moves; false (v then
 /// partly sorted, still a permutation of itself) when it would take more.
 template<class T>

@@ -244,8 +244,9 @@ struct LevelGrid
 class NeighbourList
 {
 public:
-    /// Build the pairs (i, j) whose surfaces are closer than skin, from
-    /// positions x and radii r; pairs of two frozen particles are left out.
+    /// Build the pairs (i, j) whose surfaces are closer than skin (half the
+    /// skin for a moving and a still particle: the still one never moves),
+    /// from positions x and radii r; pairs of two frozen particles are left out.
     /// moving: the particles that move (frozen flag 0 or 2), ascending.
     /// History of pairs already in the list is kept.
     void build(const std::vector<Vec3>& x, const std::vector<double>& r, const std::vector<char>& frozen,
