@@ -66,6 +66,7 @@ bool insertionSorted(std::vector<T>& v, std::size_t budget)
 
 void NeighbourList::clear()
 {
+    candValid_ = false;
     start.assign(1, 0);
     nbr.clear();
     hist.clear();
@@ -178,7 +179,7 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
         // removed: a removal leaves -1): their new keys then barely change
         // their order, which an insertion sort restores.
         const bool sameMembers = levelsKept && g.generation == generation && g.members.size() == memberCount[l]
-            && memberCount[l] > 0 && *std::min_element(g.members.begin(), g.members.end()) >= 0;
+                                 && memberCount[l] > 0 && *std::min_element(g.members.begin(), g.members.end()) >= 0;
         g.staticValid = false;
         g.rMax = 0;
         if (memberCount[l] == 0)
@@ -303,82 +304,103 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
             work[i + 1] = work[i] + ((frozen[i] && !coarserMobile[level[i]]) ? 1 : 16);
         }
     }
-#pragma omp parallel num_threads(nThreads)
+    // The moving particles of one size class, the still ones all in
+    // coarser classes (a frozen bed's fines): the pairs from the moving
+    // particles' candidates (searchCandidates)
+    int movingClass = -1;
+    bool oneMovingClass = true;
+    for (int l = 0; l < maxLevels; ++l)
     {
-        const int t = omp_get_thread_num();
-        const int nt = omp_get_num_threads();
-        std::size_t p0 = searched * std::size_t(t) / std::size_t(nt);
-        std::size_t p1 = searched * std::size_t(t + 1) / std::size_t(nt);
-        if (nt > 1 && work.size() == n + 1)
+        if (mobileCount[l] > 0)
         {
-            const auto at = [&](int q)
-            {
-                const std::size_t target = work[n] * std::size_t(q) / std::size_t(nt);
-                return std::size_t(std::lower_bound(work.begin(), work.end(), target) - work.begin());
-            };
-            p0 = t == 0 ? 0 : std::min(n, at(t));
-            p1 = t + 1 == nt ? n : std::min(n, at(t + 1));
+            oneMovingClass = oneMovingClass && movingClass < 0;
+            movingClass = l;
         }
-        auto& out = found[t];
-        std::vector<int>& mine = mine_[std::size_t(t)];
-        for (std::size_t p = p0; p < p1; ++p)
+    }
+    if (!frozenSearch && oneMovingClass && movingClass >= 0)
+    {
+        searchCandidates(x, r, frozen, moving, skin, movingClass, rMaxAll, generation, nThreads, found[0]);
+    }
+    else
+    {
+        candValid_ = false;
+#pragma omp parallel num_threads(nThreads)
         {
-            const std::size_t i = frozenSearch ? p : movingIndex[p];
-            mine.clear();
-            const Vec3 xi = x[i];
-            const double ri = r[i];
-            const int li = level[i];
-            for (int b = 0; b <= li; ++b)
+            const int t = omp_get_thread_num();
+            const int nt = omp_get_num_threads();
+            std::size_t p0 = searched * std::size_t(t) / std::size_t(nt);
+            std::size_t p1 = searched * std::size_t(t + 1) / std::size_t(nt);
+            if (nt > 1 && work.size() == n + 1)
             {
-                const LevelGrid& g = grids[b];
-                // a frozen particle needs mobile partners only
-                if (g.members.empty() || (frozen[i] && mobileCount[b] == 0))
+                const auto at = [&](int q)
                 {
-                    continue;
-                }
-                // the cells the partners' centres can be in: within the
-                // largest cut-off of the class along each axis (a sphere
-                // much smaller than the class's cells, a fine near the
-                // packing, meets 8 to 12 of the 27 around its own), with a
-                // margin for the round-off of the cell index
-                const double reach = (ri + g.rMax + skin) * (1 + 1e-12);
-                const double halfSkin = 0.5 * skin;
-                std::int64_t lx, ly, lz, hx, hy, hz;
-                g.cell(xi - Vec3::Constant(reach), lx, ly, lz);
-                g.cell(xi + Vec3::Constant(reach), hx, hy, hz);
-                const bool sameClass = b == li;
-                const bool frozenI = frozen[i] != 0;
-                const bool stillI = (frozen[i] & 1) != 0;
-                const int self = int(i);
-                const int* const members = g.members.data();
-                g.forCells(lx, ly, lz, hx, hy, hz,
-                    [&](std::uint32_t mb, std::uint32_t me)
-                    {
-                        for (std::uint32_t m = mb; m < me; ++m)
-                        {
-                            const int j = members[m];
-                            if ((sameClass && j <= self) || (frozenI && frozen[j]))
-                            {
-                                continue;
-                            }
-                            // a still partner (frozen, or a ghost of a frozen
-                            // particle) never moves: the pair closes by at most
-                            // what the moving one moves before the next build,
-                            // half the skin (the rebuild test), so half the skin
-                            // lists every pair that can touch
-                            const bool stillJ = (frozen[j] & 1) != 0;
-                            const double cut = ri + r[j] + (stillI != stillJ ? halfSkin : skin);
-                            if ((x[j] - xi).squaredNorm() < cut * cut)
-                            {
-                                mine.push_back(j);
-                            }
-                        }
-                    });
+                    const std::size_t target = work[n] * std::size_t(q) / std::size_t(nt);
+                    return std::size_t(std::lower_bound(work.begin(), work.end(), target) - work.begin());
+                };
+                p0 = t == 0 ? 0 : std::min(n, at(t));
+                p1 = t + 1 == nt ? n : std::min(n, at(t + 1));
             }
-            std::sort(mine.begin(), mine.end());
-            for (int j : mine)
+            auto& out = found[t];
+            std::vector<int>& mine = mine_[std::size_t(t)];
+            for (std::size_t p = p0; p < p1; ++p)
             {
-                out.emplace_back(int(i), j);
+                const std::size_t i = frozenSearch ? p : movingIndex[p];
+                mine.clear();
+                const Vec3 xi = x[i];
+                const double ri = r[i];
+                const int li = level[i];
+                for (int b = 0; b <= li; ++b)
+                {
+                    const LevelGrid& g = grids[b];
+                    // a frozen particle needs mobile partners only
+                    if (g.members.empty() || (frozen[i] && mobileCount[b] == 0))
+                    {
+                        continue;
+                    }
+                    // the cells the partners' centres can be in: within the
+                    // largest cut-off of the class along each axis (a sphere
+                    // much smaller than the class's cells, a fine near the
+                    // packing, meets 8 to 12 of the 27 around its own), with a
+                    // margin for the round-off of the cell index
+                    const double reach = (ri + g.rMax + skin) * (1 + 1e-12);
+                    const double halfSkin = 0.5 * skin;
+                    std::int64_t lx, ly, lz, hx, hy, hz;
+                    g.cell(xi - Vec3::Constant(reach), lx, ly, lz);
+                    g.cell(xi + Vec3::Constant(reach), hx, hy, hz);
+                    const bool sameClass = b == li;
+                    const bool frozenI = frozen[i] != 0;
+                    const bool stillI = (frozen[i] & 1) != 0;
+                    const int self = int(i);
+                    const int* const members = g.members.data();
+                    g.forCells(lx, ly, lz, hx, hy, hz,
+                        [&](std::uint32_t mb, std::uint32_t me)
+                        {
+                            for (std::uint32_t m = mb; m < me; ++m)
+                            {
+                                const int j = members[m];
+                                if ((sameClass && j <= self) || (frozenI && frozen[j]))
+                                {
+                                    continue;
+                                }
+                                // a still partner (frozen, or a ghost of a frozen
+                                // particle) never moves: the pair closes by at most
+                                // what the moving one moves before the next build,
+                                // half the skin (the rebuild test), so half the skin
+                                // lists every pair that can touch
+                                const bool stillJ = (frozen[j] & 1) != 0;
+                                const double cut = ri + r[j] + (stillI != stillJ ? halfSkin : skin);
+                                if ((x[j] - xi).squaredNorm() < cut * cut)
+                                {
+                                    mine.push_back(j);
+                                }
+                            }
+                        });
+                }
+                std::sort(mine.begin(), mine.end());
+                for (int j : mine)
+                {
+                    out.emplace_back(int(i), j);
+                }
             }
         }
     }
@@ -487,6 +509,260 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
     reserveSpare();
 }
 
+void NeighbourList::searchCandidates(const std::vector<Vec3>& x, const std::vector<double>& r,
+    const std::vector<char>& frozen, const std::vector<std::size_t>& moving, double skin, int movingClass,
+    double rMaxAll, std::uint64_t generation, int threads, std::vector<std::pair<int, int>>& out)
+{
+    // A moving particle's candidates are the partners found within the
+    // pair's cut and a margin when it was at candX_: 3 refresh distances
+    // for a moving partner, one for a still one. They are found again when
+    // it has moved more than the refresh distance d since. Of a pair of
+    // moving particles a and b, let a be the one whose candidates were
+    // found last: since then a has moved at most d, b at most 2 d (it was
+    // within d of its own candX_ then and is now), so a pair that touches
+    // now within its cut was within its cut and 3 d then, and is among a's
+    // candidates; a still partner does not move. The pairs are those that
+    // pass the test of the cells' search, in the same order.
+    const std::size_t n = x.size();
+    const double d = candidateRefresh * skin;
+    const double d2 = d * d;
+    // above the round-off of any distance here
+    const double stillMargin = d * (1 + 1e-6);
+    const double movingMargin = 3 * d * (1 + 1e-6);
+    if (!candValid_ || candGeneration_ != generation || candSkin_ != skin || candRMax_ != rMaxAll
+        || candOf_.size() != n)
+    {
+        candOf_.resize(n);
+        candX_.resize(n);
+        candOk_.assign(n, 0);
+        candStamp_.assign(n, 0);
+        candGeneration_ = generation;
+        candSkin_ = skin;
+        candRMax_ = rMaxAll;
+    }
+    candValid_ = true;
+    ++candSearches_;
+    if (candPos_.size() != n)
+    {
+        candPos_.assign(n, -1);
+    }
+    const double halfSkin = skin / 2; // a still partner's cut, as in the cells' search
+    const detail::LevelGrid* const grids = grids_.data();
+    const std::size_t nm = moving.size();
+    for (std::size_t p = 0; p < nm; ++p)
+    {
+        candPos_[moving[p]] = int(p);
+    }
+    const int nThreads = std::max(1, threads);
+    candPairs_.resize(std::size_t(nThreads));
+#pragma omp parallel num_threads(nThreads)
+    {
+        // each thread a share of the candidates found again, then of the tests
+#pragma omp for schedule(dynamic, 16)
+        for (std::size_t p = 0; p < nm; ++p)
+        {
+            const std::size_t i = moving[p];
+            const Vec3 xi = x[i];
+            if (candOk_[i] && (xi - candX_[i]).squaredNorm() <= d2)
+            {
+                continue;
+            }
+            // the candidates of i found again, by the cells
+            detail::Candidates& c = candOf_[i];
+            c.still.clear();
+            c.moving.clear();
+            const double ri = r[i];
+            const bool stillI = (frozen[i] & 1) != 0;
+            for (int b = 0; b <= movingClass; ++b)
+            {
+                const detail::LevelGrid& g = grids[b];
+                if (g.members.empty())
+                {
+                    continue;
+                }
+                // the coarser classes hold still particles only
+                const double reach =
+                    (ri + g.rMax + skin + (b == movingClass ? movingMargin : stillMargin)) * (1 + 1e-12);
+                std::int64_t lx, ly, lz, hx, hy, hz;
+                g.cell(xi - Vec3::Constant(reach), lx, ly, lz);
+                g.cell(xi + Vec3::Constant(reach), hx, hy, hz);
+                const int self = int(i);
+                const int* const members = g.members.data();
+                g.forCells(lx, ly, lz, hx, hy, hz,
+                    [&](std::uint32_t mb, std::uint32_t me)
+                    {
+                        for (std::uint32_t m = mb; m < me; ++m)
+                        {
+                            const int j = members[m];
+                            if (j == self)
+                            {
+                                continue;
+                            }
+                            const bool stillJ = (frozen[j] & 1) != 0;
+                            // the cut of the pair's test, and the candidates'
+                            const double pairCut = ri + r[j] + (stillI != stillJ ? halfSkin : skin);
+                            const double cut = pairCut + (stillJ ? stillMargin : movingMargin);
+                            if ((x[j] - xi).squaredNorm() < cut * cut)
+                            {
+                                if (stillJ)
+                                {
+                                    c.still.push_back({x[j].x(), x[j].y(), x[j].z(), pairCut * pairCut, j});
+                                }
+                                else
+                                {
+                                    c.moving.push_back({pairCut * pairCut, j});
+                                }
+                            }
+                        }
+                    });
+            }
+            candX_[i] = xi;
+            candOk_[i] = 1;
+            candStamp_[i] = candSearches_;
+        }
+        // the pairs within their cut now, each in the row the cells' search
+        // puts it in: a still partner in the moving particle's row, two moving
+        // ones (one class) in the row of the lower index (each pair found once)
+        std::vector<std::pair<int, int>>& pairs = candPairs_[std::size_t(omp_get_thread_num())];
+        pairs.clear();
+#pragma omp for schedule(static)
+        for (std::size_t p = 0; p < nm; ++p)
+        {
+            const std::size_t i = moving[p];
+            const Vec3 xi = x[i];
+            const detail::Candidates& c = candOf_[i];
+            // a still partner in i's row (its place and cut kept with it)
+            for (const detail::StillCandidate& s : c.still)
+            {
+                if ((Vec3(s.x, s.y, s.z) - xi).squaredNorm() < s.cut2)
+                {
+                    pairs.emplace_back(int(p), s.j);
+                }
+            }
+            // a pair of moving particles tested from the candidates found last
+            // (both found at this build, or at the same one: each holds the other)
+            const std::uint64_t stampI = candStamp_[i];
+            for (const detail::MovingCandidate& m : c.moving)
+            {
+                const int j = m.j;
+                const std::uint64_t stampJ = candStamp_[std::size_t(j)];
+                if ((stampI > stampJ || (stampI == stampJ && int(i) < j))
+                    && (x[std::size_t(j)] - xi).squaredNorm() < m.cut2)
+                {
+                    const bool own = j > int(i);
+                    const int row = own ? int(p) : candPos_[std::size_t(j)];
+                    pairs.emplace_back(row, own ? j : int(i));
+                }
+            }
+        }
+    }
+    // the rows (counting sort), each then sorted by partner
+    candRowStart_.assign(nm + 1, 0);
+    std::size_t total = 0;
+    for (const auto& pairs : candPairs_)
+    {
+        for (const auto& pr : pairs)
+        {
+            ++candRowStart_[std::size_t(pr.first) + 1];
+        }
+        total += pairs.size();
+    }
+    for (std::size_t p = 0; p < nm; ++p)
+    {
+        candRowStart_[p + 1] += candRowStart_[p];
+    }
+    candRowFill_.assign(candRowStart_.begin(), candRowStart_.end() - 1);
+    candRowNbr_.resize(total);
+    for (const auto& pairs : candPairs_)
+    {
+        for (const auto& pr : pairs)
+        {
+            candRowNbr_[candRowFill_[std::size_t(pr.first)]++] = pr.second;
+        }
+    }
+    for (std::size_t p = 0; p < nm; ++p)
+    {
+        const auto b = candRowNbr_.begin() + std::ptrdiff_t(candRowStart_[p]);
+        const auto e = candRowNbr_.begin() + std::ptrdiff_t(candRowStart_[p + 1]);
+        // a row holds a few entries
+        for (auto it = b + (b != e ? 1 : 0); it < e; ++it)
+        {
+            const int v = *it;
+            auto k = it;
+            while (k != b && *(k - 1) > v)
+            {
+                *k = *(k - 1);
+                --k;
+            }
+            *k = v;
+        }
+        const int i = int(moving[p]);
+        for (auto it = b; it != e; ++it)
+        {
+            out.emplace_back(i, *it);
+        }
+    }
+    for (const std::size_t i : moving)
+    {
+        candPos_[i] = -1;
+    }
+}
+
+void NeighbourList::remapCandidates(const std::vector<long>& newIndex, std::size_t first, std::size_t newSize)
+{
+    // the candidates follow a permutation or a removal of the particles
+    // (a pair with a removed particle is dropped): their guarantee does
+    // not depend on the indices
+    if (!candValid_ || candOf_.size() != newIndex.size())
+    {
+        candValid_ = false;
+        return;
+    }
+    const std::size_t n = candOf_.size();
+    const auto to = [&](std::size_t i) { return i < first ? long(i) : newIndex[i]; };
+    candOfScratch_.resize(newSize);
+    candXScratch_.resize(newSize);
+    candOkScratch_.assign(newSize, 0);
+    candStampScratch_.assign(newSize, 0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const long ni = to(i);
+        if (!candOk_[i] || ni < 0)
+        {
+            continue;
+        }
+        detail::Candidates& c = candOfScratch_[std::size_t(ni)];
+        c.still.clear();
+        c.moving.clear();
+        for (detail::StillCandidate s : candOf_[i].still)
+        {
+            const long nj = to(std::size_t(s.j));
+            if (nj >= 0)
+            {
+                s.j = int(nj);
+                c.still.push_back(s);
+            }
+        }
+        for (detail::MovingCandidate m : candOf_[i].moving)
+        {
+            const long nj = to(std::size_t(m.j));
+            if (nj >= 0)
+            {
+                m.j = int(nj);
+                c.moving.push_back(m);
+            }
+        }
+        candXScratch_[std::size_t(ni)] = candX_[i];
+        candOkScratch_[std::size_t(ni)] = 1;
+        candStampScratch_[std::size_t(ni)] = candStamp_[i];
+    }
+    candOf_.swap(candOfScratch_);
+    candX_.swap(candXScratch_);
+    candOk_.swap(candOkScratch_);
+    candStamp_.swap(candStampScratch_);
+    candPos_.assign(newSize, -1);
+}
+
 void NeighbourList::findRows()
 {
     rows.clear();
@@ -545,6 +821,7 @@ void NeighbourList::buildTransposed()
 
 void NeighbourList::renumber(const std::vector<long>& newIndex, std::size_t newSize)
 {
+    remapCandidates(newIndex, 0, newSize);
     for (auto& g : grids_)
     {
         for (int& m : g.members)
@@ -623,6 +900,7 @@ void NeighbourList::renumber(const std::vector<long>& newIndex, std::size_t newS
 
 void NeighbourList::permute(const std::vector<long>& newIndex, std::size_t first)
 {
+    remapCandidates(newIndex, first, newIndex.size());
     if (first > 0)
     {
         permuteFrom(newIndex, first);

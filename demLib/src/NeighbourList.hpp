@@ -180,8 +180,8 @@ struct LevelGrid
     /// box of a dense table cut to its cells (not tested per cell), the
     /// key of a row of cells made once.
     template<class F>
-    void forCells(std::int64_t lx, std::int64_t ly, std::int64_t lz, std::int64_t hx, std::int64_t hy,
-        std::int64_t hz, F&& f) const
+    void forCells(std::int64_t lx, std::int64_t ly, std::int64_t lz, std::int64_t hx, std::int64_t hy, std::int64_t hz,
+        F&& f) const
     {
         if (dense)
         {
@@ -239,11 +239,38 @@ struct LevelGrid
     }
 };
 
+/// A still candidate partner of a moving particle: its centre (it does
+/// not move) and the square of the pair's cut.
+struct StillCandidate
+{
+    double x, y, z;
+    double cut2;
+    int j;
+};
+
+/// A moving candidate partner: the square of the pair's cut.
+struct MovingCandidate
+{
+    double cut2;
+    int j;
+};
+
+/// The candidate partners of a moving particle (NeighbourList::build).
+struct Candidates
+{
+    std::vector<StillCandidate> still;
+    std::vector<MovingCandidate> moving;
+};
+
 } // namespace detail
 
 class NeighbourList
 {
 public:
+    /// A moving particle's candidates are found again when it has moved
+    /// this many skins since they were last found.
+    static constexpr double candidateRefresh = 1.0;
+
     /// Build the pairs (i, j) whose surfaces are closer than skin (half the
     /// skin for a moving and a still particle: the still one never moves),
     /// from positions x and radii r; pairs of two frozen particles are left out.
@@ -273,6 +300,7 @@ public:
         grids_.clear();
         levelGeneration_ = ~std::uint64_t(0);
         stillValid_ = false;
+        candValid_ = false;
     }
 
     /// After start, nbr and hist were restored from a checkpoint.
@@ -337,6 +365,14 @@ private:
     void permuteFrom(const std::vector<long>& newIndex, std::size_t first);
     /// Capacity in the spare buffers for a list of the current size.
     void reserveSpare();
+    /// The pairs of the moving particles (one size class, the still ones
+    /// coarser) from their candidates, rows ascending, each sorted.
+    void searchCandidates(const std::vector<Vec3>& x, const std::vector<double>& r, const std::vector<char>& frozen,
+        const std::vector<std::size_t>& moving, double skin, int movingClass, double rMaxAll, std::uint64_t generation,
+        int threads, std::vector<std::pair<int, int>>& out);
+    /// The candidates renumbered: newIndex[old] (-1: removed; the
+    /// particles before first keep their places).
+    void remapCandidates(const std::vector<long>& newIndex, std::size_t first, std::size_t newSize);
 
     // work arrays, kept to avoid reallocation in the time loop
     std::vector<std::size_t> count_;
@@ -357,6 +393,28 @@ private:
     /// removal makes them again)
     std::vector<std::vector<int>> still_;
     bool stillValid_ = false;
+    /// Per particle (a moving one's, when candOk_): its candidates
+    /// (searchCandidates), found when it was at candX_, for the particle
+    /// set candGeneration_ with the skin candSkin_ and largest radius
+    /// candRMax_ (renumbered with the particles).
+    std::vector<detail::Candidates> candOf_;
+    std::vector<Vec3> candX_;
+    std::vector<char> candOk_;
+    std::vector<std::uint64_t> candStamp_; ///< the search at which they were found
+    std::uint64_t candSearches_ = 0;
+    std::uint64_t candGeneration_ = ~std::uint64_t(0);
+    double candSkin_ = 0;
+    double candRMax_ = 0;
+    bool candValid_ = false;
+    std::vector<int> candPos_; ///< -1, or a moving particle's place in moving (during a search)
+    std::vector<std::vector<std::pair<int, int>>> candPairs_; ///< per thread
+    std::vector<std::size_t> candRowStart_;
+    std::vector<std::size_t> candRowFill_;
+    std::vector<int> candRowNbr_;
+    std::vector<detail::Candidates> candOfScratch_;
+    std::vector<Vec3> candXScratch_;
+    std::vector<char> candOkScratch_;
+    std::vector<std::uint64_t> candStampScratch_;
     bool transposedValid_ = false; ///< tStart, tPos, tSplit, tEntry those of the list
 };
 

@@ -324,6 +324,139 @@ TEST(NeighbourSearch, FinesAmongAFrozenPackingMeetTheContactsOfBruteForceOverReb
     EXPECT_GT(contacts, 100u) << "the fines must touch the packing";
 }
 
+TEST(NeighbourSearch, FinesOfOneSizeClassMovingEveryWayThroughAFrozenPackingMeetTheContactsOfBruteForce)
+{
+    // The fines of a frozen bed, of one size class (0.8 and 1 mm), in
+    // clusters in the pores of a frozen lattice of 10 mm spheres, a third
+    // at rest, a third at 0.3 m/s, a third at 3 m/s, each in its own
+    // direction, and pairs heading at each other: they meet the packing and
+    // each other from every side while
+    // their pairs are found from what was near them at earlier builds (a
+    // fine at rest keeps what it had, a fast one finds its partners again).
+    // Over 4000 steps of 5e-7 s (a fast fine crosses 6 mm, tens of
+    // rebuilds), with spatial sorts and a fifth of the fines removed half
+    // way, the contacts and the contact force on every fine are those of
+    // brute force every 20 steps.
+    const double dt = 5e-7;
+    auto sim = demTest::simulation(Vec3::Zero(), dt);
+    sim.maxOverlapFraction = 0.5;
+    sim.spatialSortFrom = 100;
+    dem::System s(sim,
+        std::vector<dem::MaterialParams>{demTest::material("m", youngModulus, poisson, density, 0, 0, 0)},
+        std::vector<dem::GroupParams>{demTest::group("packing", "m", 0.01), demTest::group("fine", "m", 0.001)},
+        std::vector<dem::WallParams>{});
+    const int lattice = 6;
+    const double spacing = 0.0099;
+    for (int a = 0; a < lattice; ++a)
+    {
+        for (int b = 0; b < lattice; ++b)
+        {
+            for (int c = 0; c < lattice; ++c)
+            {
+                s.addParticle(0, 0.01, Vec3(a, b, c) * spacing);
+            }
+        }
+    }
+    s.setGroupFrozen(0, true);
+    std::mt19937_64 rng(19);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::normal_distribution<double> gauss;
+    const auto& p = s.particles();
+    const auto fits = [&](const Vec3& x, double d)
+    {
+        for (std::size_t j = 0; j < p.size(); ++j)
+        {
+            if (0.5 * (d + 2 * p.radius[j]) - (x - p.x[j]).norm() > 0.1 * 0.5 * std::min(d, 2 * p.radius[j]))
+            {
+                return false;
+            }
+        }
+        return true;
+    };
+    // pairs of fines on a collision course at 3 m/s each (both move: each
+    // pair closes by twice what either moves between builds)
+    std::size_t fines = 0;
+    while (fines < 80)
+    {
+        const Vec3 c = Vec3(u(rng), u(rng), u(rng)) * (lattice - 1) * spacing;
+        const Vec3 e = Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+        const double gap = 0.001 + 0.002 * u(rng);
+        if (fits(c - gap * e, 0.001) && fits(c + gap * e, 0.001))
+        {
+            s.addParticle(1, 0.001, c - gap * e, 3.0 * e);
+            s.addParticle(1, 0.001, c + gap * e, -3.0 * e);
+            fines += 2;
+        }
+    }
+    const double speeds[3] = {0.0, 0.3, 3.0};
+    while (fines < 300)
+    {
+        // a cluster: a fine anywhere, up to four more within a diameter of it
+        const Vec3 seed = Vec3(u(rng), u(rng), u(rng)) * (lattice - 1) * spacing;
+        for (int m = 0; m < 5 && fines < 300; ++m)
+        {
+            const double d = u(rng) < 0.5 ? 0.001 : 0.0008;
+            const Vec3 x = m == 0 ? seed : Vec3(seed + 0.001 * Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized());
+            if (!fits(x, d))
+            {
+                continue;
+            }
+            const double speed = speeds[fines % 3];
+            s.addParticle(1, d, x, speed * Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized());
+            ++fines;
+        }
+    }
+    s.step();
+    const long builds = s.stats().neighbourBuilds;
+    std::size_t contacts = 0;
+    std::size_t fineContacts = 0;
+    std::size_t bad = 0;
+    for (int chunk = 0; chunk < 200; ++chunk)
+    {
+        if (chunk == 100)
+        {
+            std::vector<char> remove(p.size(), 0);
+            for (std::size_t i = 0; i < p.size(); ++i)
+            {
+                remove[i] = (p.group[i] != 0 && u(rng) < 0.2) ? 1 : 0;
+            }
+            s.removeParticles(remove);
+        }
+        s.step(20);
+        std::vector<char> frozen(p.size());
+        std::vector<char> none(p.size(), 0);
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            frozen[i] = p.group[i] == 0 ? 1 : 0;
+        }
+        const BruteForce b = bruteForce(p, dt, &frozen);
+        contacts += b.contacts;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            for (std::size_t j = i + 1; j < p.size(); ++j)
+            {
+                fineContacts +=
+                    (!frozen[i] && !frozen[j] && (p.x[j] - p.x[i]).norm() < p.radius[i] + p.radius[j]) ? 1 : 0;
+            }
+        }
+        EXPECT_EQ(s.stats().activeContacts, b.contacts) << "after " << 20 * (chunk + 1) << " steps";
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            if (!frozen[i] && (p.contactForce[i] - b.force[i]).norm() > 1e-10 * std::max(b.force[i].norm(), 1e-12)
+                && ++bad < 5)
+            {
+                ADD_FAILURE() << "after " << 20 * (chunk + 1) << " steps, fine " << i << " force "
+                              << p.contactForce[i].transpose() << ", brute force " << b.force[i].transpose();
+            }
+        }
+    }
+    EXPECT_EQ(bad, 0u);
+    EXPECT_GE(s.stats().neighbourBuilds - builds, 20) << "the list must have been rebuilt many times";
+    EXPECT_LT(p.size(), std::size_t(lattice * lattice * lattice + 280)) << "fines must have been removed";
+    EXPECT_GT(contacts, 1000u) << "the fines must touch the packing";
+    EXPECT_GT(fineContacts, 200u) << "the fines must touch each other";
+}
+
 namespace
 {
 
@@ -420,8 +553,8 @@ TEST(NeighbourSearch, SpheresThrownAtAFrozenLatticeOfTheirSizeKeepTheirContactHi
     {
         const std::size_t j = at.at(p.id[i]);
         dx = std::max(dx, (p.x[i] - plain->particles().x[j]).norm());
-        dv = std::max({dv, (p.v[i] - plain->particles().v[j]).norm(),
-                           0.01 * (p.omega[i] - plain->particles().omega[j]).norm()});
+        dv = std::max(
+            {dv, (p.v[i] - plain->particles().v[j]).norm(), 0.01 * (p.omega[i] - plain->particles().omega[j]).norm()});
     }
     EXPECT_TRUE(std::equal(frozenIds.begin(), frozenIds.end(), p.id.begin()))
         << "the frozen spheres should have kept their places";
