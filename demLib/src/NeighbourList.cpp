@@ -304,11 +304,14 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
             work[i + 1] = work[i] + ((frozen[i] && !coarserMobile[level[i]]) ? 1 : 16);
         }
     }
-    // The moving particles of one size class, the still ones all in
+    // The moving particles of one size class among still ones, all in
     // coarser classes (a frozen bed's fines): the pairs from the moving
-    // particles' candidates (searchCandidates)
+    // particles' candidates (searchCandidates). Where every particle moves,
+    // the cells as before (the candidates' margins would hold five times
+    // the pairs there, for few builds).
     int movingClass = -1;
     bool oneMovingClass = true;
+    bool anyStill = false;
     for (int l = 0; l < maxLevels; ++l)
     {
         if (mobileCount[l] > 0)
@@ -316,8 +319,9 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
             oneMovingClass = oneMovingClass && movingClass < 0;
             movingClass = l;
         }
+        anyStill = anyStill || !still_[std::size_t(l)].empty();
     }
-    if (!frozenSearch && oneMovingClass && movingClass >= 0)
+    if (!frozenSearch && oneMovingClass && movingClass >= 0 && anyStill)
     {
         searchCandidates(x, r, frozen, moving, skin, movingClass, rMaxAll, generation, nThreads, found[0]);
     }
