@@ -577,6 +577,7 @@ void NeighbourList::searchCandidates(const std::vector<Vec3>& x, const std::vect
             c.moving.clear();
             const double ri = r[i];
             const bool stillI = (frozen[i] & 1) != 0;
+            const bool frozenI = frozen[i] != 0;
             for (int b = 0; b <= movingClass; ++b)
             {
                 const detail::LevelGrid& g = grids[b];
@@ -597,8 +598,11 @@ void NeighbourList::searchCandidates(const std::vector<Vec3>& x, const std::vect
                     {
                         for (std::uint32_t m = mb; m < me; ++m)
                         {
+                            // as in the cells' search: a ghost of a moving
+                            // particle (frozen flag 2) pairs only with the
+                            // sub-domain's own moving particles
                             const int j = members[m];
-                            if (j == self)
+                            if (j == self || (frozenI && frozen[j]))
                             {
                                 continue;
                             }

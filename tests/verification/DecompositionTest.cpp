@@ -145,7 +145,8 @@ TEST(Decomposition, TwoThreeAndFourSubdomainsFollowTheSerialRunWithinRoundOffGro
     auto serial = pour();
     serial->step(steps);
     ASSERT_GT(serial->stats().activeContacts, 10u) << "a real test needs contacts";
-    std::printf("serial: %zu particles, %zu contacts, %zu exits\n", serial->particles().size(), serial->stats().activeContacts, serial->exits().size());
+    std::printf("serial: %zu particles, %zu contacts, %zu exits\n", serial->particles().size(),
+        serial->stats().activeContacts, serial->exits().size());
     const auto ref = byId(serial->particles());
     // the growth of round-off: every position one ulp off at the start
     auto nudged = pour();
@@ -168,7 +169,8 @@ TEST(Decomposition, TwoThreeAndFourSubdomainsFollowTheSerialRunWithinRoundOffGro
     // farther)
     for (const auto& [n, slack] : {std::pair{2, 0.0}, {3, 0.0}, {4, 0.0}, {2, 2.0}})
     {
-        const DecomposedResult r = runDecomposed(n, steps, [] { return pour(); }, slack);
+        const DecomposedResult r = runDecomposed(
+            n, steps, [] { return pour(); }, slack);
         const auto [dx, dv] = difference(r.state, ref);
         std::size_t ghosts = 0;
         long rebuilds = 0;
@@ -207,8 +209,8 @@ TEST(Decomposition, RedistributionsGoToTheNearRanksOnly)
         [&](dem::Communicator& comm)
         {
             auto s = pour();
-            const dem::Bisection slabs = dem::Bisection::slabs(
-                2, {0.0, 0.06, 0.12}, s->simulation().domainMin, s->simulation().domainMax);
+            const dem::Bisection slabs =
+                dem::Bisection::slabs(2, {0.0, 0.06, 0.12}, s->simulation().domainMin, s->simulation().domainMax);
             dem::DecomposedSystem d(comm, *s, slabs);
             d.setRebalanceRatio(0); // the slabs kept
             s.reset();
@@ -368,6 +370,130 @@ TEST(Decomposition, EveryPairWithinReachIsListedWhereEitherParticleIsOwned)
             }
         }
         EXPECT_GT(crossing, 10u) << "pairs across a box boundary, " << n << " sub-domains";
+        for (int r = 0; r < n; ++r)
+        {
+            EXPECT_EQ(listed[std::size_t(r)], expected[std::size_t(r)]) << "sub-domain " << r << " of " << n;
+        }
+    }
+}
+
+TEST(Decomposition, InAFrozenBedTheFinesPairsAreListedWhereTheirFineIsOwned)
+{
+    // A frozen lattice of 10 mm spheres with 400 fines of 1 mm in its pores,
+    // most of them against a packing sphere, in clusters: the fines (one
+    // size class) are paired from their candidates. A sub-domain lists a
+    // fine's pair with a packing sphere (within half the skin) where the
+    // fine is its own, and a pair of fines (within the skin) where either
+    // fine is; a ghost of a fine is never paired with the packing there.
+    auto sim = demTest::simulation(Vec3::Zero(), 1e-6);
+    auto settled = std::make_unique<dem::System>(sim,
+        std::vector<dem::MaterialParams>{demTest::material("m", 1e7, 0.3, 2500, 0.3, 0, 0.3)},
+        std::vector<dem::GroupParams>{demTest::group("packing", "m", 0.01), demTest::group("fines", "m", 0.001)},
+        std::vector<dem::WallParams>{});
+    const int lattice = 6;
+    const double spacing = 0.0099;
+    for (int a = 0; a < lattice; ++a)
+    {
+        for (int b = 0; b < lattice; ++b)
+        {
+            for (int c = 0; c < lattice; ++c)
+            {
+                settled->addParticle(0, 0.01, Vec3(a, b, c) * spacing);
+            }
+        }
+    }
+    settled->setGroupFrozen(0, true);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::normal_distribution<double> gauss;
+    const dem::Particles& q = settled->particles();
+    std::size_t fines = 0;
+    while (fines < 400)
+    {
+        // against a packing sphere (an overlap of a twentieth of the fine's
+        // radius), or within a diameter of the last fine
+        Vec3 x;
+        if (fines % 2 == 0)
+        {
+            const std::size_t j = std::size_t(u(rng) * lattice * lattice * lattice);
+            x = q.x[j] + (0.0055 - 0.000025) * Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+        }
+        else
+        {
+            x = q.x.back() + 0.001 * Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+        }
+        bool ok = true;
+        for (std::size_t j = 0; j < q.size() && ok; ++j)
+        {
+            ok = q.radius[j] + 0.0005 - (x - q.x[j]).norm() < 0.1 * 0.0005;
+        }
+        if (ok)
+        {
+            settled->addParticle(1, 0.001, x);
+            ++fines;
+        }
+    }
+    const dem::Particles& p = settled->particles();
+    for (int n : {2, 4})
+    {
+        std::vector<std::set<std::pair<std::int64_t, std::int64_t>>> listed(static_cast<std::size_t>(n));
+        std::vector<std::set<std::int64_t>> own(static_cast<std::size_t>(n));
+        double skin = 0;
+        std::mutex m;
+        dem::runInProcess(n,
+            [&](dem::Communicator& comm)
+            {
+                dem::DecomposedSystem d(comm, *settled);
+                const auto pairs = d.ownPairs();
+                std::lock_guard<std::mutex> lock(m);
+                listed[std::size_t(comm.rank())].insert(pairs.begin(), pairs.end());
+                for (std::size_t i = 0; i < d.local().particles().size(); ++i)
+                {
+                    if (!d.isGhost(i))
+                    {
+                        own[std::size_t(comm.rank())].insert(d.local().particles().id[i]);
+                    }
+                }
+                skin = d.local().skin();
+            });
+        ASSERT_GT(skin, 0);
+        std::vector<std::set<std::pair<std::int64_t, std::int64_t>>> expected(static_cast<std::size_t>(n));
+        std::size_t withPacking = 0;
+        std::size_t crossing = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            for (std::size_t j = i + 1; j < p.size(); ++j)
+            {
+                const bool fineI = p.group[i] != 0;
+                const bool fineJ = p.group[j] != 0;
+                if (!fineI && !fineJ)
+                {
+                    continue;
+                }
+                const double cut = p.radius[i] + p.radius[j] + (fineI && fineJ ? skin : 0.5 * skin);
+                if ((p.x[j] - p.x[i]).squaredNorm() >= cut * cut)
+                {
+                    continue;
+                }
+                const auto pair = std::make_pair(std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j]));
+                int where = 0;
+                for (int r = 0; r < n; ++r)
+                {
+                    const bool ownI = own[std::size_t(r)].count(p.id[i]) != 0;
+                    const bool ownJ = own[std::size_t(r)].count(p.id[j]) != 0;
+                    if ((fineI && ownI) || (fineJ && ownJ))
+                    {
+                        expected[std::size_t(r)].insert(pair);
+                        ++where;
+                    }
+                    // a packing sphere owned here, its fine a ghost here
+                    crossing += (fineI != fineJ && (fineI ? ownJ && !ownI : ownI && !ownJ)) ? 1 : 0;
+                }
+                withPacking += fineI != fineJ ? 1 : 0;
+            }
+        }
+        EXPECT_GT(withPacking, 150u) << "fines beside the packing, " << n << " sub-domains";
+        EXPECT_GT(crossing, 0u) << "fines beside packing spheres of another sub-domain, " << n << " sub-domains";
         for (int r = 0; r < n; ++r)
         {
             EXPECT_EQ(listed[std::size_t(r)], expected[std::size_t(r)]) << "sub-domain " << r << " of " << n;
@@ -538,8 +664,8 @@ TEST(Decomposition, ACheckpointRestartsOnAnotherNumberOfSubdomains)
     const auto [dxSerial, dvSerial] = difference(byId(serial->particles()), whole.state);
     const auto [dxThree, dvThree] = difference(three.state, whole.state);
     const auto [dxGathered, dvGathered] = difference(byId(gathered->particles()), whole.state);
-    std::printf("restarted serially: dx %.3g m; on 3 sub-domains: dx %.3g m; gathered: dx %.3g m\n", dxSerial,
-        dxThree, dxGathered);
+    std::printf("restarted serially: dx %.3g m; on 3 sub-domains: dx %.3g m; gathered: dx %.3g m\n", dxSerial, dxThree,
+        dxGathered);
     EXPECT_LE(dxGathered, 1e-9 * d);
     EXPECT_LE(dxSerial, 1e-9 * d);
     EXPECT_LE(dxThree, 1e-9 * d);
@@ -593,8 +719,7 @@ TEST(Decomposition, TwoSubdomainsConserveTheEnergyOfAnElasticGas)
         grains.diameterMin = 0.008;
         grains.diameterMax = 0.012;
         const double m8 = demTest::sphereMass(0.008, density);
-        const double tc =
-            demTest::hertzContactTime(0.5 * m8, 0.002, youngModulus / (2 * (1 - poisson * poisson)), 4.0);
+        const double tc = demTest::hertzContactTime(0.5 * m8, 0.002, youngModulus / (2 * (1 - poisson * poisson)), 4.0);
         auto s = std::make_unique<dem::System>(demTest::simulation(gravity, tc / 50),
             std::vector<dem::MaterialParams>{mat}, std::vector<dem::GroupParams>{grains}, box);
         dem::InsertionParams ins;
@@ -747,7 +872,8 @@ TEST(Decomposition, BoxesAreCutAlongGravityUnlessFourTimesTallerThanWide)
         {
             x.push_back(lo + (hi - lo).cwiseProduct(Vec3(u(rng), u(rng), u(rng))));
         }
-        const dem::Bisection b = dem::Bisection::recursive(x, std::vector<double>(x.size(), 1.0), parts, lo, hi, fallAxis);
+        const dem::Bisection b =
+            dem::Bisection::recursive(x, std::vector<double>(x.size(), 1.0), parts, lo, hi, fallAxis);
         // the axes along which the boxes are shorter than the domain
         std::array<bool, 3> cut{};
         for (const dem::DomainBox& box : b.boxes())
@@ -766,7 +892,8 @@ TEST(Decomposition, BoxesAreCutAlongGravityUnlessFourTimesTallerThanWide)
     EXPECT_EQ(cutAxes(sectorLo, sectorHi, 8, 2), (std::array<bool, 3>{true, true, true}));
     EXPECT_EQ(cutAxes(sectorLo, sectorHi, 2, -1), (std::array<bool, 3>{false, false, true}));
     // gravity along x: the sector lying on its side is cut along z (its longest side across gravity)
-    EXPECT_EQ(cutAxes(Vec3(-0.05, -0.25, -0.25), Vec3(1.279, 0.25, 0.25), 2, 0), (std::array<bool, 3>{false, true, false}));
+    EXPECT_EQ(
+        cutAxes(Vec3(-0.05, -0.25, -0.25), Vec3(1.279, 0.25, 0.25), 2, 0), (std::array<bool, 3>{false, true, false}));
     const Vec3 columnLo(-0.1, -0.1, 0.0), columnHi(0.1, 0.1, 1.0);
     EXPECT_EQ(cutAxes(columnLo, columnHi, 2, 2), (std::array<bool, 3>{false, false, true}));
     EXPECT_THROW(dem::Bisection::recursive({}, {}, 2, columnLo, columnHi, 3), dem::ParameterError);
@@ -867,7 +994,8 @@ TEST(Decomposition, FedParticlesJoinTheSubdomainsAndFollowTheSerialRun)
     ASSERT_GT(serial->count(1), std::size_t(feeds * 25)) << "the feeds placed their fines";
     ASSERT_GT(serial->exits().size(), 0u) << "fines left: the view loses them";
     ASSERT_GT(serial->stats().activeContacts, 10u) << "a real test needs contacts";
-    std::printf("serial: %zu particles, %zu contacts, %zu exits\n", serial->particles().size(), serial->stats().activeContacts, serial->exits().size());
+    std::printf("serial: %zu particles, %zu contacts, %zu exits\n", serial->particles().size(),
+        serial->stats().activeContacts, serial->exits().size());
     const auto ref = byId(serial->particles());
     const auto [growthX, growthV] = difference(byId(nudged->particles()), ref);
     ASSERT_LT(growthX, INFINITY) << "the nudged run fed the same particles";
@@ -949,8 +1077,10 @@ TEST(Decomposition, FedParticlesJoinTheSubdomainsAndFollowTheSerialRun)
                     {
                         const auto it = here.find(all.id[j]);
                         const bool ownHere = it != here.end() && !dom.isGhost(it->second);
-                        absent += !ownHere && it == here.end()
-                                && box.distance(all.x[j]) < all.radius[j] + rMax + loc.skin() ? 1 : 0;
+                        absent +=
+                            !ownHere && it == here.end() && box.distance(all.x[j]) < all.radius[j] + rMax + loc.skin()
+                                ? 1
+                                : 0;
                     }
                     EXPECT_EQ(absent, 0u) << "sub-domain " << comm.rank() << " after feed " << k;
                     crossings[std::size_t(comm.rank())] += crossing;
@@ -1139,7 +1269,8 @@ TEST(Decomposition, ForcesSetByTheOwnersAloneDriveTheRunAsForcesSetEverywhere)
         }
         EXPECT_GT(elsewhere, 1000u) << n << " sub-domains: most forces set on one rank only";
         const auto [dx, dv] = difference(result[1], result[0]);
-        std::printf("%d sub-domains, %zu particles: forces set by the owners alone against everywhere: dx %.3g m, dv %.3g m/s\n",
+        std::printf("%d sub-domains, %zu particles: forces set by the owners alone against everywhere: dx %.3g m, dv "
+                    "%.3g m/s\n",
             n, result[0].size(), dx, dv);
         EXPECT_EQ(dx, 0.0) << n << " sub-domains";
         EXPECT_EQ(dv, 0.0) << n << " sub-domains";
