@@ -558,7 +558,13 @@ void NeighbourList::searchCandidates(const std::vector<Vec3>& x, const std::vect
         candPos_[moving[p]] = int(p);
     }
     const int nThreads = std::max(1, threads);
+    // every thread's pairs cleared here: a team smaller than asked (an
+    // OpenMP limit, a nested region) leaves some of them unused
     candPairs_.resize(std::size_t(nThreads));
+    for (auto& pairs : candPairs_)
+    {
+        pairs.clear();
+    }
 #pragma omp parallel num_threads(nThreads)
     {
         // each thread a share of the candidates found again, then of the tests
@@ -632,7 +638,6 @@ void NeighbourList::searchCandidates(const std::vector<Vec3>& x, const std::vect
         // puts it in: a still partner in the moving particle's row, two moving
         // ones (one class) in the row of the lower index (each pair found once)
         std::vector<std::pair<int, int>>& pairs = candPairs_[std::size_t(omp_get_thread_num())];
-        pairs.clear();
 #pragma omp for schedule(static)
         for (std::size_t p = 0; p < nm; ++p)
         {

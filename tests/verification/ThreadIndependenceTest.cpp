@@ -201,6 +201,48 @@ TEST_P(ThreadIndependence, FinesInAFrozenBedOnTwoAndThreeThreadsFollowOneThreadB
 // regions are off by default: its team has one thread, not the two asked
 // for), or under a thread limit: the shares of two threads are taken in
 // turn by the one, with the same sums; the state is that of one thread.
+TEST(ThreadIndependence, FinesInAFrozenBedWhoseTeamShrinksBetweenStepsFollowOneThreadBitForBit)
+{
+    // half the steps on the two threads asked for, then the other half in a
+    // team of one (inside the caller's parallel region): what a thread kept
+    // from the first half must not reach the second
+    auto one = finesInAFrozenBed(1, dem::RollingModel::constantTorque);
+    const long steps = 3000;
+    one->step(2 * steps);
+    ASSERT_GT(one->exits().size(), 0u);
+    std::unique_ptr<dem::System> inner[2];
+    for (auto& s : inner)
+    {
+        s = finesInAFrozenBed(2, dem::RollingModel::constantTorque);
+        s->step(steps);
+    }
+    std::string error[2]; // an exception may not leave the region
+#pragma omp parallel num_threads(2)
+    {
+#pragma omp for schedule(static)
+        for (int k = 0; k < 2; ++k)
+        {
+            try
+            {
+                inner[k]->step(steps);
+            }
+            catch (const std::exception& e)
+            {
+                error[k] = e.what();
+            }
+        }
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+        ASSERT_EQ(error[k], "") << "inner run " << k;
+    }
+    for (const auto& s : inner)
+    {
+        ASSERT_EQ(one->exits().size(), s->exits().size());
+        expectSameBits(*one, *s);
+    }
+}
+
 TEST(ThreadIndependence, FinesInAFrozenBedInATeamSmallerThanAskedFollowOneThreadBitForBit)
 {
     auto one = finesInAFrozenBed(1, dem::RollingModel::constantTorque);
