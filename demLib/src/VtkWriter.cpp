@@ -5,6 +5,7 @@
 #include "demLib/System.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -15,16 +16,65 @@ namespace dem
 namespace
 {
 
-void writeVectors(std::ostream& os, const char* name, const std::vector<Vec3>& v)
+/// The text of a .vtp assembled in one string: numbers by std::to_chars,
+/// which gives the text of printf's %.9g (and of the integers' %d) without
+/// its cost (a file of 10^5 particles is some 30 MB).
+class VtpText
 {
-    os << "        <DataArray type=\"Float64\" Name=\"" << name << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    char buf[96];
+public:
+    void text(const char* t) { s_ += t; }
+    void text(const std::string& t) { s_ += t; }
+    template<class Int>
+    void integer(Int v)
+    {
+        char buf[24];
+        const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+        s_.append(buf, r.ptr);
+    }
+    /// v as %.9g
+    void real(double v)
+    {
+        char buf[40];
+        const auto r = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, 9);
+        s_.append(buf, r.ptr);
+    }
+    std::string& str() { return s_; }
+
+private:
+    std::string s_;
+};
+
+void writeVectors(VtpText& os, const char* name, const std::vector<Vec3>& v)
+{
+    os.text("        <DataArray type=\"Float64\" Name=\"");
+    os.text(name);
+    os.text("\" NumberOfComponents=\"3\" format=\"ascii\">\n");
     for (const Vec3& a : v)
     {
-        std::snprintf(buf, sizeof(buf), "%.9g %.9g %.9g\n", a.x(), a.y(), a.z());
-        os << buf;
+        os.real(a.x());
+        os.text(" ");
+        os.real(a.y());
+        os.text(" ");
+        os.real(a.z());
+        os.text("\n");
     }
-    os << "        </DataArray>\n";
+    os.text("        </DataArray>\n");
+}
+
+template<class Int>
+void writeIntegers(VtpText& os, const char* type, const char* name, std::size_t n, const Int& valueOf)
+{
+    os.text("        <DataArray type=\"");
+    os.text(type);
+    os.text("\" Name=\"");
+    os.text(name);
+    os.text("\" format=\"ascii\">\n");
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        os.integer(valueOf(i));
+        os.text("\n");
+    }
+    os.text("        </DataArray>\n");
 }
 
 } // namespace
@@ -44,50 +94,33 @@ void writeVtp(const std::string& path, const System& s, const std::vector<VtpVec
     }
     // assembled in memory, then written crash-safe (a temporary file renamed
     // over path)
-    std::ostringstream os;
-    os << "<?xml version=\"1.0\"?>\n"
-       << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-       << "  <PolyData>\n"
-       << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
-       << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
-       << "      <Points>\n";
+    VtpText os;
+    os.str().reserve(n * 256 + 4096);
+    os.text("<?xml version=\"1.0\"?>\n"
+            "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+            "  <PolyData>\n"
+            "    <Piece NumberOfPoints=\"");
+    os.integer(n);
+    os.text("\" NumberOfVerts=\"");
+    os.integer(n);
+    os.text("\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+            "      <Points>\n");
     writeVectors(os, "Points", p.x);
-    os << "      </Points>\n"
-       << "      <Verts>\n"
-       << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+    os.text("      </Points>\n"
+            "      <Verts>\n");
+    writeIntegers(os, "Int64", "connectivity", n, [](std::size_t i) { return i; });
+    writeIntegers(os, "Int64", "offsets", n, [](std::size_t i) { return i + 1; });
+    os.text("      </Verts>\n"
+            "      <PointData Scalars=\"diameter\" Vectors=\"velocity\">\n");
+    writeIntegers(os, "Int64", "id", n, [&](std::size_t i) { return p.id[i]; });
+    writeIntegers(os, "Int32", "group", n, [&](std::size_t i) { return p.group[i]; });
+    os.text("        <DataArray type=\"Float64\" Name=\"diameter\" format=\"ascii\">\n");
     for (std::size_t i = 0; i < n; ++i)
     {
-        os << i << '\n';
+        os.real(2 * p.radius[i]);
+        os.text("\n");
     }
-    os << "        </DataArray>\n"
-       << "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        os << i + 1 << '\n';
-    }
-    os << "        </DataArray>\n"
-       << "      </Verts>\n"
-       << "      <PointData Scalars=\"diameter\" Vectors=\"velocity\">\n"
-       << "        <DataArray type=\"Int64\" Name=\"id\" format=\"ascii\">\n";
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        os << p.id[i] << '\n';
-    }
-    os << "        </DataArray>\n"
-       << "        <DataArray type=\"Int32\" Name=\"group\" format=\"ascii\">\n";
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        os << p.group[i] << '\n';
-    }
-    os << "        </DataArray>\n"
-       << "        <DataArray type=\"Float64\" Name=\"diameter\" format=\"ascii\">\n";
-    char buf[64];
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        std::snprintf(buf, sizeof(buf), "%.9g\n", 2 * p.radius[i]);
-        os << buf;
-    }
-    os << "        </DataArray>\n";
+    os.text("        </DataArray>\n");
     writeVectors(os, "velocity", p.v);
     writeVectors(os, "angularVelocity", p.omega);
     writeVectors(os, "contactForce", p.contactForce);
@@ -96,14 +129,10 @@ void writeVtp(const std::string& path, const System& s, const std::vector<VtpVec
     {
         writeVectors(os, a.name.c_str(), *a.values);
     }
-    os << "      </PointData>\n"
-       << "    </Piece>\n"
-       << "  </PolyData>\n"
-       << "</VTKFile>\n";
-    if (!os)
-    {
-        throw IoError(path + ": cannot assemble the file in memory");
-    }
+    os.text("      </PointData>\n"
+            "    </Piece>\n"
+            "  </PolyData>\n"
+            "</VTKFile>\n");
     writeFileAtomically(path, os.str());
 }
 
