@@ -1,6 +1,7 @@
 #include "NeighbourList.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <omp.h>
@@ -664,6 +665,7 @@ void NeighbourList::searchCandidates(const std::vector<Vec3>& x, const std::vect
                 {
                     const bool own = j > int(i);
                     const int row = own ? int(p) : candPos_[std::size_t(j)];
+                    assert(row >= 0 && "a moving candidate is among the moving particles");
                     pairs.emplace_back(row, own ? j : int(i));
                 }
             }
@@ -1125,6 +1127,25 @@ std::size_t NeighbourList::memoryBytes() const
         bytes += g.members.capacity() * sizeof(int) + g.memberKeys.capacity() * sizeof(std::uint64_t)
                  + g.tableKey.capacity() * sizeof(std::uint64_t)
                  + (g.tableBegin.capacity() + g.tableEnd.capacity()) * sizeof(std::uint32_t);
+    }
+    // the fines' candidates, and their copy of the last renumbering
+    for (const auto* of : {&candOf_, &candOfScratch_})
+    {
+        bytes += of->capacity() * sizeof(detail::Candidates);
+        for (const detail::Candidates& c : *of)
+        {
+            bytes += c.still.capacity() * sizeof(detail::StillCandidate)
+                     + c.moving.capacity() * sizeof(detail::MovingCandidate);
+        }
+    }
+    bytes +=
+        (candX_.capacity() + candXScratch_.capacity()) * sizeof(Vec3) + candOk_.capacity() + candOkScratch_.capacity()
+        + (candStamp_.capacity() + candStampScratch_.capacity()) * sizeof(std::uint64_t)
+        + candPos_.capacity() * sizeof(int) + (candRowStart_.capacity() + candRowFill_.capacity()) * sizeof(std::size_t)
+        + candRowNbr_.capacity() * sizeof(int);
+    for (const auto& pairs : candPairs_)
+    {
+        bytes += pairs.capacity() * sizeof(pairs[0]);
     }
     return bytes;
 }

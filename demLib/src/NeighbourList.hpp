@@ -312,6 +312,7 @@ public:
         touching.assign(nbr.size(), 1);
         findRows();
         transposedValid_ = false;
+        candValid_ = false;
         reserveSpare();
     }
 

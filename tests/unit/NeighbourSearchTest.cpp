@@ -6,6 +6,8 @@
 // function of the positions only and the brute force needs no history.
 #include "TestSupport.hpp"
 
+#include "../../demLib/src/NeighbourList.hpp"
+
 #include "demLib/ContactLaw.hpp"
 #include "demLib/System.hpp"
 
@@ -322,6 +324,42 @@ TEST(NeighbourSearch, FinesAmongAFrozenPackingMeetTheContactsOfBruteForceOverReb
     EXPECT_GE(s.stats().neighbourBuilds - builds, 5) << "the list must have been rebuilt several times";
     EXPECT_LT(p.size(), std::size_t(lattice * lattice * lattice + 380)) << "fines must have been removed";
     EXPECT_GT(contacts, 100u) << "the fines must touch the packing";
+}
+
+TEST(NeighbourSearch, TwoFinesThatTurnBackTowardsEachOtherBetweenTheirLooksStayListed)
+{
+    // The list itself (spheres of radius 0.5, skin 0.1: the refresh distance
+    // d of the candidates is 0.1): fines a and b on the x axis just beyond
+    // their cut, a still sphere far away. Build 1: both look for
+    // candidates. Build 2: a moves 1.1 d away from b and looks again (the
+    // pair is then 2.5 d beyond its cut), b moves 0.99 d away from a and
+    // keeps its candidates. Build 3: both move 0.99 d back (neither looks):
+    // the pair has closed by 2.87 d since a looked, is within its cut, and
+    // is tested from a's candidates: a margin of three refresh distances for
+    // a moving partner keeps it, one of two would not.
+    const double radius = 0.5;
+    const double skin = 0.1;
+    const double d = dem::NeighbourList::candidateRefresh * skin;
+    const double cut = 2 * radius + skin;
+    const double start = cut + 0.41 * d;
+    std::vector<double> r = {radius, radius, 2.0};
+    std::vector<char> frozen = {0, 0, 1};
+    const std::vector<std::size_t> moving = {0, 1};
+    std::vector<Vec3> x = {Vec3(0, 0, 0), Vec3(start, 0, 0), Vec3(-50, -50, -50)};
+    dem::NeighbourList list;
+    list.clear();
+    list.build(x, r, frozen, moving, skin, 1, 1);
+    EXPECT_EQ(list.size(), 0u) << "apart at the first build";
+    x[0].x() = -1.1 * d;
+    x[1].x() = start + 0.99 * d;
+    list.build(x, r, frozen, moving, skin, 1, 1);
+    EXPECT_EQ(list.size(), 0u) << "apart at the second build";
+    x[0].x() = -0.11 * d;
+    x[1].x() = start - 0.99 * d;
+    list.build(x, r, frozen, moving, skin, 1, 1);
+    ASSERT_LT(x[1].x() - x[0].x(), cut);
+    ASSERT_EQ(list.size(), 1u) << "the pair within its cut at the third build";
+    EXPECT_EQ(list.nbr[list.start[0]], 1);
 }
 
 TEST(NeighbourSearch, FinesOfOneSizeClassMovingEveryWayThroughAFrozenPackingMeetTheContactsOfBruteForce)
