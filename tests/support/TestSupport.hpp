@@ -241,6 +241,24 @@ inline double hertzEnergy(double eStar, double rStar, double overlap)
     return overlap > 0 ? 0.4 * hertzStiffness(eStar, rStar) * std::pow(overlap, 2.5) : 0.0;
 }
 
+/// A simple cubic lattice of side^3 spheres of one diameter in group 0,
+/// centres spacing apart from the origin (below the diameter: neighbours
+/// overlap), frozen: the packing of the neighbour-search tests.
+inline void addFrozenLattice(dem::System& s, int side, double diameter, double spacing)
+{
+    for (int a = 0; a < side; ++a)
+    {
+        for (int b = 0; b < side; ++b)
+        {
+            for (int c = 0; c < side; ++c)
+            {
+                s.addParticle(0, diameter, Vec3(a, b, c) * spacing);
+            }
+        }
+    }
+    s.setGroupFrozen(0, true);
+}
+
 /// A column of radius 4 cm of soft frictional glass (E = 1e7 Pa, mu_s 0.4,
 /// mu_r 0.5 mm, cn = ct = 0.3): packing 8-12 mm held by a sieve at z = 0,
 /// fines of 2 mm that leave through an exit plane at z = -0.02 m; no

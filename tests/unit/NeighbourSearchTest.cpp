@@ -245,17 +245,7 @@ TEST(NeighbourSearch, FinesAmongAFrozenPackingMeetTheContactsOfBruteForceOverReb
         std::vector<dem::WallParams>{});
     const int lattice = 6;
     const double spacing = 0.0099;
-    for (int a = 0; a < lattice; ++a)
-    {
-        for (int b = 0; b < lattice; ++b)
-        {
-            for (int c = 0; c < lattice; ++c)
-            {
-                s.addParticle(0, 0.01, Vec3(a, b, c) * spacing);
-            }
-        }
-    }
-    s.setGroupFrozen(0, true);
+    demTest::addFrozenLattice(s, lattice, 0.01, spacing);
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(0, 1);
     const auto& p = s.particles();
@@ -385,17 +375,7 @@ TEST(NeighbourSearch, FinesOfOneSizeClassMovingEveryWayThroughAFrozenPackingMeet
         std::vector<dem::WallParams>{});
     const int lattice = 6;
     const double spacing = 0.0099;
-    for (int a = 0; a < lattice; ++a)
-    {
-        for (int b = 0; b < lattice; ++b)
-        {
-            for (int c = 0; c < lattice; ++c)
-            {
-                s.addParticle(0, 0.01, Vec3(a, b, c) * spacing);
-            }
-        }
-    }
-    s.setGroupFrozen(0, true);
+    demTest::addFrozenLattice(s, lattice, 0.01, spacing);
     std::mt19937_64 rng(19);
     std::uniform_real_distribution<double> u(0, 1);
     std::normal_distribution<double> gauss;
@@ -512,17 +492,7 @@ std::unique_ptr<dem::System> thrownAtALattice(long sortFrom)
         std::vector<dem::WallParams>{});
     const int lattice = 5;
     const double spacing = 0.0099;
-    for (int a = 0; a < lattice; ++a)
-    {
-        for (int b = 0; b < lattice; ++b)
-        {
-            for (int c = 0; c < lattice; ++c)
-            {
-                s->addParticle(0, 0.01, Vec3(a, b, c) * spacing);
-            }
-        }
-    }
-    s->setGroupFrozen(0, true);
+    demTest::addFrozenLattice(*s, lattice, 0.01, spacing);
     std::mt19937_64 rng(11);
     std::normal_distribution<double> gauss;
     const auto& p = s->particles();

@@ -115,6 +115,40 @@ DecomposedResult runDecomposed(
     return result;
 }
 
+/// Each sub-domain's listed pairs (ids; not those of two ghosts) and own
+/// particles when scene is divided among n, and the skin.
+struct ListedPairs
+{
+    std::vector<std::set<std::pair<std::int64_t, std::int64_t>>> listed;
+    std::vector<std::set<std::int64_t>> own;
+    double skin = 0;
+};
+
+ListedPairs listedPairs(int n, const dem::System& scene)
+{
+    ListedPairs r;
+    r.listed.resize(static_cast<std::size_t>(n));
+    r.own.resize(static_cast<std::size_t>(n));
+    std::mutex m;
+    dem::runInProcess(n,
+        [&](dem::Communicator& comm)
+        {
+            dem::DecomposedSystem d(comm, scene);
+            const auto pairs = d.ownPairs();
+            std::lock_guard<std::mutex> lock(m);
+            r.listed[std::size_t(comm.rank())].insert(pairs.begin(), pairs.end());
+            for (std::size_t i = 0; i < d.local().particles().size(); ++i)
+            {
+                if (!d.isGhost(i))
+                {
+                    r.own[std::size_t(comm.rank())].insert(d.local().particles().id[i]);
+                }
+            }
+            r.skin = d.local().skin();
+        });
+    return r;
+}
+
 } // namespace
 
 TEST(Decomposition, OneSubdomainIsTheSerialRunBitForBit)
@@ -318,26 +352,10 @@ TEST(Decomposition, EveryPairWithinReachIsListedWhereEitherParticleIsOwned)
     const dem::Particles& p = settled->particles();
     for (int n : {2, 4})
     {
-        std::vector<std::set<std::pair<std::int64_t, std::int64_t>>> listed(static_cast<std::size_t>(n));
-        std::vector<std::set<std::int64_t>> own(static_cast<std::size_t>(n));
-        double skin = 0;
-        std::mutex m;
-        dem::runInProcess(n,
-            [&](dem::Communicator& comm)
-            {
-                dem::DecomposedSystem d(comm, *settled);
-                const auto pairs = d.ownPairs();
-                std::lock_guard<std::mutex> lock(m);
-                listed[std::size_t(comm.rank())].insert(pairs.begin(), pairs.end());
-                for (std::size_t i = 0; i < d.local().particles().size(); ++i)
-                {
-                    if (!d.isGhost(i))
-                    {
-                        own[std::size_t(comm.rank())].insert(d.local().particles().id[i]);
-                    }
-                }
-                skin = d.local().skin();
-            });
+        const ListedPairs lp = listedPairs(n, *settled);
+        const auto& listed = lp.listed;
+        const auto& own = lp.own;
+        const double skin = lp.skin;
         ASSERT_GT(skin, 0);
         std::size_t owned = 0;
         for (const auto& o : own)
@@ -392,17 +410,7 @@ TEST(Decomposition, InAFrozenBedTheFinesPairsAreListedWhereTheirFineIsOwned)
         std::vector<dem::WallParams>{});
     const int lattice = 6;
     const double spacing = 0.0099;
-    for (int a = 0; a < lattice; ++a)
-    {
-        for (int b = 0; b < lattice; ++b)
-        {
-            for (int c = 0; c < lattice; ++c)
-            {
-                settled->addParticle(0, 0.01, Vec3(a, b, c) * spacing);
-            }
-        }
-    }
-    settled->setGroupFrozen(0, true);
+    demTest::addFrozenLattice(*settled, lattice, 0.01, spacing);
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> u(0, 1);
     std::normal_distribution<double> gauss;
@@ -436,26 +444,10 @@ TEST(Decomposition, InAFrozenBedTheFinesPairsAreListedWhereTheirFineIsOwned)
     const dem::Particles& p = settled->particles();
     for (int n : {2, 4})
     {
-        std::vector<std::set<std::pair<std::int64_t, std::int64_t>>> listed(static_cast<std::size_t>(n));
-        std::vector<std::set<std::int64_t>> own(static_cast<std::size_t>(n));
-        double skin = 0;
-        std::mutex m;
-        dem::runInProcess(n,
-            [&](dem::Communicator& comm)
-            {
-                dem::DecomposedSystem d(comm, *settled);
-                const auto pairs = d.ownPairs();
-                std::lock_guard<std::mutex> lock(m);
-                listed[std::size_t(comm.rank())].insert(pairs.begin(), pairs.end());
-                for (std::size_t i = 0; i < d.local().particles().size(); ++i)
-                {
-                    if (!d.isGhost(i))
-                    {
-                        own[std::size_t(comm.rank())].insert(d.local().particles().id[i]);
-                    }
-                }
-                skin = d.local().skin();
-            });
+        const ListedPairs lp = listedPairs(n, *settled);
+        const auto& listed = lp.listed;
+        const auto& own = lp.own;
+        const double skin = lp.skin;
         ASSERT_GT(skin, 0);
         std::vector<std::set<std::pair<std::int64_t, std::int64_t>>> expected(static_cast<std::size_t>(n));
         std::size_t withPacking = 0;

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <memory>
 #include <omp.h>
 #include <string>
@@ -197,15 +198,68 @@ TEST_P(ThreadIndependence, FinesInAFrozenBedOnTwoAndThreeThreadsFollowOneThreadB
     }
 }
 
+namespace
+{
+
+/// body(0) and body(1) in two threads of a parallel region of the caller
+/// (a System stepped there gets a team of one); an exception is caught in
+/// its thread (it may not leave the region) and fails the test after it.
+void inCallersRegion(const std::function<void(int)>& body)
+{
+    std::string error[2];
+#pragma omp parallel num_threads(2)
+    {
+#pragma omp for schedule(static)
+        for (int k = 0; k < 2; ++k)
+        {
+            try
+            {
+                body(k);
+            }
+            catch (const std::exception& e)
+            {
+                error[k] = e.what();
+            }
+        }
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+        EXPECT_EQ(error[k], "") << "inner run " << k;
+    }
+}
+
+} // namespace
+
 // A System stepped inside a parallel region of the caller (OpenMP's nested
 // regions are off by default: its team has one thread, not the two asked
 // for), or under a thread limit: the shares of two threads are taken in
 // turn by the one, with the same sums; the state is that of one thread.
+TEST(ThreadIndependence, FinesInAFrozenBedInATeamSmallerThanAskedFollowOneThreadBitForBit)
+{
+    auto one = finesInAFrozenBed(1, dem::RollingModel::constantTorque);
+    const long steps = 6000;
+    one->step(steps);
+    ASSERT_GT(one->exits().size(), 0u);
+    std::unique_ptr<dem::System> inner[2];
+    inCallersRegion(
+        [&](int k)
+        {
+            inner[k] = finesInAFrozenBed(2, dem::RollingModel::constantTorque);
+            inner[k]->step(steps);
+        });
+    ASSERT_FALSE(HasFailure()) << "an inner run failed";
+    for (const auto& s : inner)
+    {
+        ASSERT_EQ(one->exits().size(), s->exits().size());
+        expectSameBits(*one, *s);
+    }
+}
+
+// Half the steps on the two threads asked for, then the other half in a
+// team of one (inside the caller's parallel region): what a thread kept
+// from the first half must not reach the second.
 TEST(ThreadIndependence, FinesInAFrozenBedWhoseTeamShrinksBetweenStepsFollowOneThreadBitForBit)
 {
-    // half the steps on the two threads asked for, then the other half in a
-    // team of one (inside the caller's parallel region): what a thread kept
-    // from the first half must not reach the second
     auto one = finesInAFrozenBed(1, dem::RollingModel::constantTorque);
     const long steps = 3000;
     one->step(2 * steps);
@@ -216,61 +270,8 @@ TEST(ThreadIndependence, FinesInAFrozenBedWhoseTeamShrinksBetweenStepsFollowOneT
         s = finesInAFrozenBed(2, dem::RollingModel::constantTorque);
         s->step(steps);
     }
-    std::string error[2]; // an exception may not leave the region
-#pragma omp parallel num_threads(2)
-    {
-#pragma omp for schedule(static)
-        for (int k = 0; k < 2; ++k)
-        {
-            try
-            {
-                inner[k]->step(steps);
-            }
-            catch (const std::exception& e)
-            {
-                error[k] = e.what();
-            }
-        }
-    }
-    for (int k = 0; k < 2; ++k)
-    {
-        ASSERT_EQ(error[k], "") << "inner run " << k;
-    }
-    for (const auto& s : inner)
-    {
-        ASSERT_EQ(one->exits().size(), s->exits().size());
-        expectSameBits(*one, *s);
-    }
-}
-
-TEST(ThreadIndependence, FinesInAFrozenBedInATeamSmallerThanAskedFollowOneThreadBitForBit)
-{
-    auto one = finesInAFrozenBed(1, dem::RollingModel::constantTorque);
-    const long steps = 6000;
-    one->step(steps);
-    ASSERT_GT(one->exits().size(), 0u);
-    std::unique_ptr<dem::System> inner[2];
-    std::string error[2]; // an exception may not leave the region
-#pragma omp parallel num_threads(2)
-    {
-#pragma omp for schedule(static)
-        for (int k = 0; k < 2; ++k)
-        {
-            try
-            {
-                inner[k] = finesInAFrozenBed(2, dem::RollingModel::constantTorque);
-                inner[k]->step(steps);
-            }
-            catch (const std::exception& e)
-            {
-                error[k] = e.what();
-            }
-        }
-    }
-    for (int k = 0; k < 2; ++k)
-    {
-        ASSERT_EQ(error[k], "") << "inner run " << k;
-    }
+    inCallersRegion([&](int k) { inner[k]->step(steps); });
+    ASSERT_FALSE(HasFailure()) << "an inner run failed";
     for (const auto& s : inner)
     {
         ASSERT_EQ(one->exits().size(), s->exits().size());
