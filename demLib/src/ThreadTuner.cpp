@@ -100,6 +100,11 @@ void ThreadTuner::record(long steps, double seconds)
     measuring_ = false;
     ++measurements_;
     restLeft_ = std::max(settings_.restSeconds, settings_.restFactor * measurementSeconds_);
+    if (settings_.firstRestFactor > 0)
+    {
+        restLeft_ = std::min(
+            restLeft_, std::ldexp(settings_.firstRestFactor * measurementSeconds_, std::min(measurements_ - 1, 60)));
+    }
 }
 
 } // namespace dem

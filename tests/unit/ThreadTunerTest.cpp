@@ -20,6 +20,7 @@ dem::ThreadTuner::Settings settings()
     s.windows = 4;
     s.restFactor = 10;
     s.restSeconds = 0.05;
+    s.firstRestFactor = 0; // the usual rest from the first measurement on
     return s;
 }
 
@@ -98,6 +99,52 @@ TEST(ThreadTuner, KeepsTheFasterCountThenMeasuresAgain)
     }
     EXPECT_EQ(t.threads(), 2);
     EXPECT_DOUBLE_EQ(t.lastSpeedUp(), 2.0);
+}
+
+TEST(ThreadTuner, LooksAgainSoonAfterItsFirstChoicesThenLessOften)
+{
+    // the rest after the first measurement at most firstRestFactor times
+    // the measurement, then twice that after each further one, up to the
+    // usual rest (restFactor times the measurement, at least restSeconds);
+    // times in powers of two
+    auto s = settings();
+    s.windowSteps = 4;
+    s.windowSeconds = std::ldexp(1.0, -7);
+    s.restFactor = 1000;
+    s.restSeconds = 0.01;
+    s.firstRestFactor = 0.5;
+    dem::ThreadTuner t(2, s);
+    const double one = std::ldexp(1.0, -10);
+    // a measurement of two windows of 8 steps on one thread and two of 16
+    // on two (twice as fast), 1/128 s each: 1/32 s, whose usual rest is
+    // 1000 times that
+    const auto measure = [&]()
+    {
+        const int before = t.measurements();
+        while (t.measurements() == before)
+        {
+            run(t, 1, one, 0.5 * one);
+        }
+        EXPECT_EQ(t.threads(), 2);
+    };
+    const auto restSteps = [&]()
+    {
+        long steps = 0;
+        while (!t.measuring())
+        {
+            run(t, 1, one, 0.5 * one);
+            ++steps;
+        }
+        return steps;
+    };
+    // half the measurement, 1/64 s, at 1/2048 s a step on two threads: 32
+    // steps, then 64, 128
+    measure();
+    EXPECT_EQ(restSteps(), 32);
+    measure();
+    EXPECT_EQ(restSteps(), 64);
+    measure();
+    EXPECT_EQ(restSteps(), 128);
 }
 
 TEST(ThreadTuner, ShortCallsAddUpToAWindow)

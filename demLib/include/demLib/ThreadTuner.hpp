@@ -27,6 +27,12 @@ public:
         /// own time, and at least restSeconds, of stepping
         double restFactor = 50;
         double restSeconds = 1.0;
+        /// but after the first measurement for at most firstRestFactor times
+        /// it, after the second for twice that, and so on (0: no such
+        /// limit): the first steps of a run (a bed at its release, its
+        /// particles not yet in contact) need not cost what the later ones
+        /// do, so the choice made on them is looked at again soon
+        double firstRestFactor = 4;
     };
 
     /// several: the count set against one (the OpenMP maximum); 1 or less
@@ -57,14 +63,14 @@ private:
     int several_;
     Settings settings_;
     bool measuring_ = true;
-    int choice_ = 0;    ///< 0: one thread, 1: several
-    int window_ = 0;    ///< index of the current window in the measurement
+    int choice_ = 0; ///< 0: one thread, 1: several
+    int window_ = 0; ///< index of the current window in the measurement
     long windowSteps_ = 0;
     double windowSeconds_ = 0;
     std::array<long, 2> probeSteps_{};
     std::array<double, 2> probeSeconds_{};
     double measurementSeconds_ = 0;
-    double restLeft_ = 0;  ///< seconds of stepping until the next measurement
+    double restLeft_ = 0;       ///< seconds of stepping until the next measurement
     double secondsPerStep_ = 0; ///< of the current count, for stepsToRun
     int measurements_ = 0;
     double lastSpeedUp_ = 0;
