@@ -369,15 +369,12 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
                     // margin for the round-off of the cell index
                     const double reach = (ri + g.rMax + skin) * (1 + 1e-12);
                     const double halfSkin = 0.5 * skin;
-                    std::int64_t lx, ly, lz, hx, hy, hz;
-                    g.cell(xi - Vec3::Constant(reach), lx, ly, lz);
-                    g.cell(xi + Vec3::Constant(reach), hx, hy, hz);
                     const bool sameClass = b == li;
                     const bool frozenI = frozen[i] != 0;
                     const bool stillI = (frozen[i] & 1) != 0;
                     const int self = int(i);
                     const int* const members = g.members.data();
-                    g.forCells(lx, ly, lz, hx, hy, hz,
+                    g.forCellsWithin(xi, reach,
                         [&](std::uint32_t mb, std::uint32_t me)
                         {
                             for (std::uint32_t m = mb; m < me; ++m)
@@ -595,12 +592,9 @@ void NeighbourList::searchCandidates(const std::vector<Vec3>& x, const std::vect
                 // the coarser classes hold still particles only
                 const double reach =
                     (ri + g.rMax + skin + (b == movingClass ? movingMargin : stillMargin)) * (1 + 1e-12);
-                std::int64_t lx, ly, lz, hx, hy, hz;
-                g.cell(xi - Vec3::Constant(reach), lx, ly, lz);
-                g.cell(xi + Vec3::Constant(reach), hx, hy, hz);
                 const int self = int(i);
                 const int* const members = g.members.data();
-                g.forCells(lx, ly, lz, hx, hy, hz,
+                g.forCellsWithin(xi, reach,
                     [&](std::uint32_t mb, std::uint32_t me)
                     {
                         for (std::uint32_t m = mb; m < me; ++m)

@@ -175,6 +175,17 @@ struct LevelGrid
         return std::size_t(((cx - lo[0]) * extent[1] + (cy - lo[1])) * extent[2] + (cz - lo[2]));
     }
 
+    /// forCells over the cells a sphere of radius reach around x can reach
+    /// along each axis.
+    template<class F>
+    void forCellsWithin(const Vec3& x, double reach, F&& f) const
+    {
+        std::int64_t lx, ly, lz, hx, hy, hz;
+        cell(x - Vec3::Constant(reach), lx, ly, lz);
+        cell(x + Vec3::Constant(reach), hx, hy, hz);
+        forCells(lx, ly, lz, hx, hy, hz, std::forward<F>(f));
+    }
+
     /// f(b, e) for the members [b, e) of each occupied cell of the box of
     /// cells lx..hx, ly..hy, lz..hz, in the order of (cx, cy, cz); the
     /// box of a dense table cut to its cells (not tested per cell), the
